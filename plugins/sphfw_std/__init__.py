@@ -1,0 +1,1 @@
+"""The built-in sphfw plugins, one module per method, registered through entry points."""

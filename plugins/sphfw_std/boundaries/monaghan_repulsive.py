@@ -1,0 +1,57 @@
+"""Repulsive wall particles (Monaghan 1994; review eq 19 in the form of Liu & Liu 2003, eq 4.93).
+
+A wall particle j acts on a fluid particle i only through the central force per unit mass
+PB_ij = D ((r0/r_ij)^n1 - (r0/r_ij)^n2) x_ij / r_ij^2 for r_ij < r0 and zero beyond, with
+n1 = 12, n2 = 4, r0 the initial spacing and D of the order of the largest squared speed.
+
+The review prints n2 = 14 and the condition as r0/r_ij <= 1; taken literally either makes the
+force pull fluid into the wall (n2 > n1 makes the bracket negative inside r0; r0/r <= 1 acts
+only beyond r0 where the bracket is negative). sphfw uses Liu & Liu's n1 > n2 and r < r0, so
+the force is zero at r0 and repulsive inside it; a test checks that it pushes outward.
+Wall particles take no part in density sums, pressure or viscosity.
+"""
+from __future__ import annotations
+
+from typing import Optional
+
+from numba import njit
+from pydantic import Field, model_validator
+
+from sphfw.plugin import BoundaryPlugin, Parameters, SceneContext, Term
+
+
+@njit(inline="always")
+def acceleration(i, j, r, w, xij, vij, gradw, params):  # type: ignore[no-untyped-def]
+    strength, r0, n1, n2 = params
+    if r >= r0:
+        return 0.0, 0.0, 0.0
+    ratio = r0 / r
+    return 0.0, strength * (ratio**n1 - ratio**n2) / (r * r), 0.0
+
+
+class MonaghanRepulsiveParameters(Parameters):
+    strength: Optional[float] = Field(None, gt=0, description="D (m^2/s^2); default c0^2/40, i.e. 5 g H for the default c0")
+    r0: Optional[float] = Field(None, gt=0, description="cut-off distance (m); default the particle spacing dx")
+    n1: float = Field(12.0, gt=0, description="repulsive exponent")
+    n2: float = Field(4.0, gt=0, description="attractive exponent, below n1")
+
+    @model_validator(mode="after")
+    def _repulsive(self) -> "MonaghanRepulsiveParameters":
+        if self.n1 <= self.n2:
+            raise ValueError(f"n1 ({self.n1}) must exceed n2 ({self.n2}) for the force to repel")
+        return self
+
+
+class MonaghanRepulsive(BoundaryPlugin):
+    __doc__ = __doc__
+    Parameters = MonaghanRepulsiveParameters
+    walls_in_sums = False
+
+    def terms(self) -> list[Term]:
+        return [Term(stage="force", func=acceleration, target="dv", pairs="fluid_wall")]
+
+    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
+        p = self.params
+        strength = p.strength if p.strength is not None else ctx.sound_speed**2 / 40.0  # type: ignore[attr-defined]
+        r0 = p.r0 if p.r0 is not None else ctx.dx  # type: ignore[attr-defined]
+        return (strength, r0, p.n1, p.n2)  # type: ignore[attr-defined]

@@ -1,0 +1,39 @@
+"""Linear (artificial compressibility) equation of state (Morris, Fox & Zhu 1997, eq 10).
+
+p = c0^2 (rho - rho0) + p_b, constant sound speed c = c0. Default c0 = 10 sqrt(2 g H).
+"""
+from __future__ import annotations
+
+from typing import Optional
+
+from numba import njit
+from pydantic import Field
+
+from sphfw.plugin import EOSPlugin, Parameters, SceneContext, Term
+
+from .tait import reference_sound_speed
+
+
+@njit(inline="always")
+def pressure_and_sound_speed(i, rho, params):  # type: ignore[no-untyped-def]
+    rho0, c0, background = params
+    return c0 * c0 * (rho[i] - rho0) + background, c0
+
+
+class LinearParameters(Parameters):
+    c0: Optional[float] = Field(None, gt=0, description="sound speed (m/s); default 10 sqrt(2 g H)")
+    background_pressure: float = Field(0.0, description="pressure added everywhere (Pa)")
+
+
+class Linear(EOSPlugin):
+    __doc__ = __doc__
+    Parameters = LinearParameters
+
+    def sound_speed(self, ctx: SceneContext) -> float:
+        return reference_sound_speed(self.params.c0, 10.0, ctx, "c0")  # type: ignore[attr-defined]
+
+    def terms(self) -> list[Term]:
+        return [Term(stage="particle", func=pressure_and_sound_speed, reads=("rho",), writes=("p", "c"))]
+
+    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
+        return (ctx.rho0, ctx.sound_speed, self.params.background_pressure)  # type: ignore[attr-defined]

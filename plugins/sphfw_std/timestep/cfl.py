@@ -1,0 +1,50 @@
+"""Time step from the acoustic, force and viscous conditions.
+
+dt = cfl * min(dt_cv, dt_f), limited further by dt_visc, with
+dt_cv = min_i h_i / (c_i + max_j |h_ij v_ij . x_ij / (r_ij^2 + 0.01 h_ij^2)|) (Monaghan 1992, eq 7.6),
+dt_f = min_i sqrt(h_i / |a_i|) (Monaghan 1992; Monaghan & Kos 1999),
+dt_visc = 0.125 h^2 / nu (Morris, Fox & Zhu 1997, eq 23) when a physical viscosity nu is set.
+"""
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numba import njit
+from pydantic import Field
+
+from sphfw.plugin import Parameters, SceneContext, Term, TimestepPlugin
+from sphfw.vector import dot
+
+
+@njit(inline="always")
+def signal_speed(i, j, r, w, xij, vij, gradw, h, params):  # type: ignore[no-untyped-def]
+    hij = 0.5 * (h[i] + h[j])
+    return abs(hij * dot(vij, xij) / (r * r + 0.01 * hij * hij))
+
+
+class CFLParameters(Parameters):
+    cfl: float = Field(0.25, gt=0.0, le=1.0, description="Courant number applied to the acoustic and force conditions")
+    viscous_coefficient: float = Field(0.125, gt=0.0, le=1.0, description="coefficient of h^2/nu")
+
+
+class CFL(TimestepPlugin):
+    __doc__ = __doc__
+    Parameters = CFLParameters
+
+    def terms(self) -> list[Term]:
+        return [Term(stage="force", func=signal_speed, reads=("h",), target="vsig", reduction="max")]
+
+    def time_step(self, state: Any, ctx: SceneContext, kinematic_viscosity: float) -> tuple[float, str]:
+        f = state.fields
+        fluid = f["kind"] == 0
+        h = f["h"][fluid]
+        acoustic = float(np.min(h / (f["c"][fluid] + state.rates["vsig"][fluid]), initial=np.inf))
+        accel = np.sqrt((state.rates["dv"][fluid] ** 2).sum(axis=1))
+        force = float(np.min(np.sqrt(h / np.maximum(accel, 1e-300)), initial=np.inf))
+        cfl = self.params.cfl  # type: ignore[attr-defined]
+        candidates = {"acoustic": cfl * acoustic, "force": cfl * force}
+        if kinematic_viscosity > 0.0:
+            candidates["viscous"] = self.params.viscous_coefficient * float(h.min()) ** 2 / kinematic_viscosity  # type: ignore[attr-defined]
+        limit = min(candidates, key=candidates.__getitem__)
+        return candidates[limit], limit

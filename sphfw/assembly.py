@@ -1,0 +1,317 @@
+"""Assembly: turn the chosen plugins into compiled, fused passes.
+
+For a choice of plugins and a dimension, this module writes the source of a small Python
+module (a real file in the cache folder, named by a hash of everything it depends on) that
+imports each plugin's ``@njit`` terms and calls them from three passes:
+
+* ``sum_pass``: a neighbour loop for fields defined by kernel sums (summation density);
+* ``particle_pass``: per-particle terms (the equation of state);
+* ``force_pass``: one neighbour loop doing every pair term of the right-hand side at once
+  (density rate, pressure gradient, viscosity, wall forces, time-step reductions).
+
+The passes are ``@njit(parallel=True, cache=True)``, so a later process with the same plugin
+choice loads machine code from numba's cache and compiles nothing. Numbers a user may vary
+(c0, alpha, h, ...) reach the passes as run-time tuples, so changing them never recompiles.
+The generated file is meant to be read: ``sphfw run`` logs its path.
+"""
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+import inspect
+import os
+import sys
+import tempfile
+import textwrap
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import ModuleType
+from typing import Any
+
+import numba
+import numpy as np
+
+from . import vector
+from .plugin import BoundaryPlugin, KernelPlugin, Plugin, Term
+from .registry import FAMILIES
+
+SCRATCH_PREFIX = "new_"
+PASS_FIELDS = ("x", "v", "rho", "p", "c", "m", "h", "kind")
+CELL_ARGS = ("coords", "start", "order", "shape")
+CORE_REDUCTIONS = ("nn", "rmin")
+
+
+def cache_root() -> Path:
+    """Folder of generated schemes and their numba cache (``SPHFW_CACHE_DIR`` overrides)."""
+    env = os.environ.get("SPHFW_CACHE_DIR")
+    if env:
+        return Path(env)
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "sphfw"
+
+
+@dataclass
+class _BoundTerm:
+    family: str
+    alias: str
+    term: Term
+
+
+@dataclass
+class SchemeSource:
+    """The generated source and what the Python side needs to call it."""
+
+    source: str
+    key: str
+    families_with_terms: list[str]
+    sum_targets: list[str]
+    force_targets: list[str]
+    dependencies: list[str] = field(default_factory=list)
+
+
+def _collect_terms(plugins: dict[str, Plugin]) -> list[_BoundTerm]:
+    bound = []
+    for family in FAMILIES:
+        plugin = plugins.get(family)
+        if plugin is None:
+            continue
+        for k, term in enumerate(plugin.terms()):
+            bound.append(_BoundTerm(family, f"{family}_{k}_{term.python_function.__name__}", term))
+    return bound
+
+
+def _tuple(expr: str, dim: int) -> str:
+    items = ", ".join(expr.format(d=d) for d in range(dim))
+    return f"({items},)" if dim == 1 else f"({items})"
+
+
+def _neighbour_loop(dim: int, body: list[str], skip_self: bool) -> list[str]:
+    """Lines walking the 3^D cells around particle i and computing the pair quantities."""
+    lines = []
+    indent = ""
+    for d in range(dim):
+        lines.append(f"{indent}for cell{d} in range(max(coords[i, {d}] - 1, 0), min(coords[i, {d}] + 2, shape[{d}])):")
+        indent += "    "
+    cell = "cell0"
+    for d in range(1, dim):
+        cell = f"({cell}) * shape[{d}] + cell{d}" if d > 1 else f"{cell} * shape[{d}] + cell{d}"
+    lines.append(f"{indent}cell = {cell}")
+    lines.append(f"{indent}for k in range(start[cell], start[cell + 1]):")
+    indent += "    "
+    pair = [
+        "j = order[k]",
+        *(["if j == i:", "    continue"] if skip_self else []),
+        f"xij = {_tuple('x[i, {d}] - x[j, {d}]', dim)}",
+        "r2 = " + " + ".join(f"xij[{d}] * xij[{d}]" for d in range(dim)),
+        "hij = 0.5 * (h[i] + h[j])",
+        "if r2 >= (SUPPORT * hij) ** 2:",
+        "    continue",
+        "r = np.sqrt(r2)",
+        "hd = hij**DIM",
+        "w = kernel_sigma * kernel_shape(r / hij, DIM) / hd",
+        "dwdr = kernel_sigma * kernel_dshape(r / hij, DIM) / (hd * hij)",
+        "f = dwdr / r if r > 0.0 else 0.0",
+        f"gradw = {_tuple('f * xij[{d}]', dim)}",
+        f"vij = {_tuple('v[i, {d}] - v[j, {d}]', dim)}",
+        *body,
+    ]
+    return lines + [indent + line for line in pair]
+
+
+def _term_call(bt: _BoundTerm) -> str:
+    reads = "".join(f", {name}" for name in bt.term.reads)
+    return f"{bt.alias}(i, j, r, w, xij, vij, gradw{reads}, params_{bt.family})"
+
+
+def _pair_block(terms: list[_BoundTerm], dim: int) -> list[str]:
+    """Accumulate the pair terms of one kind of pair (interior or fluid-wall)."""
+    lines = []
+    momentum = [bt for bt in terms if bt.term.target == "dv"]
+    for bt in terms:
+        if bt.term.target == "dv":
+            continue
+        acc = f"acc_{bt.term.target}"
+        if bt.term.reduction == "max":
+            lines.append(f"{acc} = max({acc}, {_term_call(bt)})")
+        else:
+            lines.append(f"{acc} += {_term_call(bt)}")
+    if momentum:
+        lines.append("if i_moves:")
+        for k, bt in enumerate(momentum):
+            lines.append(f"    pair_a{k}, pair_b{k}, pair_c{k} = {_term_call(bt)}")
+        for coef, vec in (("a", "gradw"), ("b", "xij"), ("c", "vij")):
+            total = " + ".join(f"pair_{coef}{k}" for k in range(len(momentum)))
+            lines.append(f"    {coef}_sum = {total}")
+        for d in range(dim):
+            lines.append(f"    acc_dv{d} += a_sum * gradw[{d}] + b_sum * xij[{d}] + c_sum * vij[{d}]")
+    return lines
+
+
+def _guarded_body(terms: list[_BoundTerm], dim: int, walls_in_sums: bool) -> list[str]:
+    interior = [bt for bt in terms if bt.term.pairs == "interior"]
+    fluid_wall = [bt for bt in terms if bt.term.pairs == "fluid_wall"]
+    lines: list[str] = []
+    inner = _pair_block(interior, dim)
+    if inner:
+        if walls_in_sums:
+            lines += inner
+        else:
+            lines += ["if kind[j] == FLUID:"] + ["    " + line for line in inner]
+    wall = _pair_block(fluid_wall, dim)
+    if wall:
+        lines += ["if kind[j] != FLUID and kind[i] == FLUID:"] + ["    " + line for line in wall]
+    return lines
+
+
+def _signature(name: str, outputs: list[str], families: list[str], extra: list[str]) -> str:
+    args = [*PASS_FIELDS, *CELL_ARGS, "kernel_sigma", *(f"params_{f}" for f in families), *extra, *outputs]
+    wrapped = textwrap.fill(", ".join(args), width=88, subsequent_indent="    ")
+    return f"@njit(parallel=True, cache=True)\ndef {name}(\n    {wrapped}\n):"
+
+
+def _skip_walls(walls_in_sums: bool, wall_outputs: list[str]) -> list[str]:
+    """Lines giving a wall particle i its outputs and skipping it, when walls act through wall terms only."""
+    if walls_in_sums:
+        return []
+    return ["    if kind[i] != FLUID:", *("        " + line for line in wall_outputs), "        continue"]
+
+
+def _sum_pass(terms: list[_BoundTerm], dim: int, walls_in_sums: bool, families: list[str]) -> tuple[str, list[str]]:
+    targets = sorted({bt.term.target for bt in terms})
+    outputs = [SCRATCH_PREFIX + t for t in targets]
+    body = [
+        "n = x.shape[0]",
+        "for i in prange(n):",
+        *_skip_walls(walls_in_sums, [f"{SCRATCH_PREFIX}{t}[i] = {t}[i]" for t in targets]),
+        "    i_moves = kind[i] == FLUID",
+        *(f"    acc_{t} = 0.0" for t in targets),
+        *("    " + line for line in _neighbour_loop(dim, _guarded_body(terms, dim, walls_in_sums), skip_self=False)),
+        *(f"    {SCRATCH_PREFIX}{t}[i] = acc_{t}" for t in targets),
+    ]
+    return _signature("sum_pass", outputs, families, []) + "\n" + textwrap.indent("\n".join(body), "    "), targets
+
+
+def _particle_pass(terms: list[_BoundTerm], families: list[str]) -> str:
+    body = ["n = x.shape[0]", "for i in prange(n):"]
+    for bt in terms:
+        outs = [f"{bt.alias}_{w}" for w in bt.term.writes]
+        reads = "".join(f", {name}" for name in bt.term.reads)
+        body.append(f"    {', '.join(outs)}{',' if len(outs) == 1 else ''} = {bt.alias}(i{reads}, params_{bt.family})")
+        body += [f"    {w}[i] = {o}" for w, o in zip(bt.term.writes, outs)]
+    if not terms:
+        body.append("    pass")
+    return _signature("particle_pass", [], families, []) + "\n" + textwrap.indent("\n".join(body), "    ")
+
+
+def _force_pass(terms: list[_BoundTerm], dim: int, walls_in_sums: bool, families: list[str]) -> tuple[str, list[str]]:
+    scalar = [bt for bt in terms if bt.term.target != "dv"]
+    targets = sorted({bt.term.target for bt in scalar})
+    reductions = {bt.term.target: bt.term.reduction for bt in scalar}
+    outputs = ["dv", *targets, *CORE_REDUCTIONS]
+    init = [f"acc_dv{d} = 0.0" for d in range(dim)]
+    init += [f"acc_{t} = {'0.0' if reductions[t] == 'sum' else '-np.inf'}" for t in targets]
+    init += ["acc_nn = 0", "acc_rmin = np.inf"]
+    body = _guarded_body(terms, dim, walls_in_sums) + ["acc_nn += 1", "acc_rmin = min(acc_rmin, r)"]
+    zero_rates = [*(f"dv[i, {d}] = 0.0" for d in range(dim)), *(f"{t}[i] = 0.0" for t in targets), "nn[i] = 0", "rmin[i] = np.inf"]
+    lines = [
+        "n = x.shape[0]",
+        "for i in prange(n):",
+        *_skip_walls(walls_in_sums, zero_rates),
+        "    i_moves = kind[i] == FLUID",
+        *("    " + line for line in init),
+        *("    " + line for line in _neighbour_loop(dim, body, skip_self=True)),
+        "    if i_moves:",
+        *(f"        dv[i, {d}] = acc_dv{d} + gravity[{d}]" for d in range(dim)),
+        "    else:",
+        *(f"        dv[i, {d}] = 0.0" for d in range(dim)),
+        *(f"    {t}[i] = acc_{t}" for t in targets),
+        "    nn[i] = acc_nn",
+        "    rmin[i] = acc_rmin",
+    ]
+    return _signature("force_pass", outputs, families, ["gravity"]) + "\n" + textwrap.indent("\n".join(lines), "    "), targets
+
+
+def _module_source_text(func: Any) -> str:
+    module = sys.modules[getattr(func, "py_func", func).__module__]
+    return inspect.getsource(module)
+
+
+def generate(plugins: dict[str, Plugin], dimension: int) -> SchemeSource:
+    """Write the source of the compiled passes for this plugin choice and dimension."""
+    kernel = plugins["kernel"]
+    boundary = plugins["boundary"]
+    assert isinstance(kernel, KernelPlugin) and isinstance(boundary, BoundaryPlugin)
+    walls_in_sums = boundary.walls_in_sums
+    terms = _collect_terms(plugins)
+    families = sorted({bt.family for bt in terms}, key=list(FAMILIES).index)
+    by_stage = {stage: [bt for bt in terms if bt.term.stage == stage] for stage in ("sum", "particle", "force")}
+
+    imports = []
+    funcs = [kernel.shape, kernel.dshape] + [bt.term.func for bt in terms]
+    for alias, func in [("kernel_shape", kernel.shape), ("kernel_dshape", kernel.dshape)] + [(bt.alias, bt.term.func) for bt in terms]:
+        py = getattr(func, "py_func", func)
+        imports.append(f"from {py.__module__} import {py.__name__} as {alias}")
+    choice = "\n".join(f"  {family}: {type(plugins[family]).__module__}.{type(plugins[family]).__name__}" for family in FAMILIES if family in plugins)
+
+    sum_src, sum_targets = _sum_pass(by_stage["sum"], dimension, walls_in_sums, families) if by_stage["sum"] else ("", [])
+    force_src, force_targets = _force_pass(by_stage["force"], dimension, walls_in_sums, families)
+    header = f'''"""Compiled passes generated by sphfw.assembly; regenerated from the plugins, do not edit.
+
+Dimension {dimension}; walls {"take part in the interior sums" if walls_in_sums else "act on the fluid through wall terms only"}.
+Plugins:
+{choice}
+"""
+import numpy as np
+from numba import njit, prange
+
+{chr(10).join(imports)}
+
+DIM = {dimension}
+FLUID = 0
+SUPPORT = {float(kernel.support)!r}
+'''
+    parts = [header, sum_src, _particle_pass(by_stage["particle"], families), force_src]
+    source = "\n\n".join(p for p in parts if p) + "\n"
+    deps = sorted({_module_source_text(f) for f in funcs}) + [inspect.getsource(vector)]
+    digest = hashlib.sha256()
+    for text in [source, *deps, numba.__version__, np.__version__, sys.version]:
+        digest.update(text.encode())
+    return SchemeSource(source, digest.hexdigest()[:16], families, sum_targets, force_targets, deps)
+
+
+def _write_atomically(path: Path, text: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
+    with os.fdopen(fd, "w", encoding="utf-8") as fh:
+        fh.write(text)
+    os.replace(tmp, path)
+
+
+@dataclass
+class CompiledScheme:
+    """The loaded module of compiled passes and the plugin run-time parameters."""
+
+    module: ModuleType
+    path: Path
+    source: SchemeSource
+
+    @property
+    def has_sum_pass(self) -> bool:
+        return bool(self.source.sum_targets)
+
+
+def load_scheme(plugins: dict[str, Plugin], dimension: int) -> CompiledScheme:
+    """Generate (or reuse) the scheme's module file and import it; numba compiles on first call."""
+    source = generate(plugins, dimension)
+    name = f"sphfw_scheme_{source.key}"
+    path = cache_root() / name / f"{name}.py"
+    if name in sys.modules:
+        return CompiledScheme(sys.modules[name], path, source)
+    if not path.exists() or path.read_text(encoding="utf-8") != source.source:
+        _write_atomically(path, source.source)
+    spec = importlib.util.spec_from_file_location(name, path)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module  # numba's cache locates functions through their module
+    spec.loader.exec_module(module)
+    return CompiledScheme(module, path, source)

@@ -1,0 +1,124 @@
+"""The ``sphfw`` command line: run, validate, plugins, schema.
+
+Exit codes (DESIGN.md public contract): 0 success, 2 config or usage error, 3 numerically
+unstable run, 1 any other failure. Errors print one message on stderr, never a traceback.
+"""
+from __future__ import annotations
+
+import functools
+import json
+import sys
+from pathlib import Path
+from typing import Any, Callable
+
+import click
+
+from .errors import SphfwError
+
+
+def _reported(func: Callable[..., Any]) -> Callable[..., Any]:
+    """Turn sphfw errors into a message and the contract's exit code."""
+
+    @functools.wraps(func)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        try:
+            return func(*args, **kwargs)
+        except SphfwError as exc:
+            click.echo(f"sphfw: error: {exc}", err=True)
+            sys.exit(exc.exit_code)
+        except KeyboardInterrupt:
+            click.echo("sphfw: interrupted; finished snapshots are kept", err=True)
+            sys.exit(130)
+
+    return wrapper
+
+
+class _Group(click.Group):
+    def main(self, *args: Any, **kwargs: Any) -> Any:
+        try:
+            return super().main(*args, standalone_mode=False, **kwargs)
+        except click.exceptions.Exit as exc:
+            sys.exit(exc.exit_code)
+        except click.ClickException as exc:  # usage errors exit 2 as the contract says
+            exc.show()
+            sys.exit(2)
+        except click.exceptions.Abort:
+            click.echo("sphfw: aborted", err=True)
+            sys.exit(130)
+
+
+@click.group(cls=_Group)
+@click.version_option(package_name="sphfw")
+def main() -> None:
+    """sphfw: Smoothed Particle Hydrodynamics from one YAML file."""
+
+
+overrides_option = click.option(
+    "--set", "overrides", multiple=True, metavar="KEY=VALUE", help="override a config value, e.g. --set physics.eos.c0=40"
+)
+
+
+@main.command()
+@click.argument("config", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("-o", "--outdir", type=click.Path(file_okay=False, path_type=Path), help="output folder")
+@overrides_option
+@click.option("--progress/--no-progress", default=None, help="show the progress bar (default: run.progress)")
+@_reported
+def run(config: Path, outdir: Path | None, overrides: tuple[str, ...], progress: bool | None) -> None:
+    """Run the scene described by CONFIG."""
+    from .config import load_config
+    from .runner import run as run_config
+
+    cfg = load_config(config, list(overrides))
+    result = run_config(cfg, outdir, progress)
+    click.echo(
+        f"sphfw: {result.steps} steps to t = {result.time:.4g} s, {result.particles} particles, "
+        f"{result.particle_steps_per_second / 1e6:.2f} M particle-steps/s "
+        f"(set-up and compilation {result.compile_seconds:.1f} s); output in {result.outdir}",
+        err=True,
+    )
+
+
+@main.command()
+@click.argument("config", type=click.Path(dir_okay=False, path_type=Path))
+@overrides_option
+@_reported
+def validate(config: Path, overrides: tuple[str, ...]) -> None:
+    """Check CONFIG and print it resolved, every default filled in."""
+    from .config import load_config
+
+    cfg = load_config(config, list(overrides))
+    text = cfg.to_yaml()
+    click.echo(text, nl=not text.endswith("\n"))
+    click.echo(f"sphfw: {config} is valid", err=True)
+
+
+@main.command()
+@_reported
+def plugins() -> None:
+    """List every installed plugin with its family, package and parameters."""
+    from .registry import FAMILIES, get_registry
+
+    registry = get_registry()
+    for family, description in FAMILIES.items():
+        click.echo(f"{family}: {description}")
+        for name in registry.names(family):
+            info = registry.plugins[family][name]
+            fields = info.cls.Parameters.model_fields
+            params = ", ".join(f"{k}={v.default!r}" for k, v in fields.items()) or "no parameters"
+            click.echo(f"  {name:<22} [{info.package}] {params}")
+    for family, name, package, error in registry.broken:
+        click.echo(f"broken: {family} plugin {name!r} from {package}: {error}")
+
+
+@main.command()
+@_reported
+def schema() -> None:
+    """Print the JSON Schema of configs, built from the installed plugins."""
+    from .config import json_schema
+
+    click.echo(json.dumps(json_schema(), indent=2))
+
+
+if __name__ == "__main__":  # pragma: no cover
+    main()

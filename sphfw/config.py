@@ -1,0 +1,296 @@
+"""Configuration: YAML (safe loader only) validated by pydantic, with layered defaults.
+
+A config names a scene (geometry, fluid, walls), one plugin per family under ``physics`` and
+the run and output settings. Each plugin section is validated by that plugin's own parameter
+model; unknown keys are errors everywhere. ``--set dotted.key=value`` overrides are applied to
+the raw YAML before validation, so they are checked like the file itself.
+"""
+from __future__ import annotations
+
+import copy
+import difflib
+import typing
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal, Optional
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from .errors import ConfigError
+from .plugin import Plugin
+from .registry import FAMILIES, Registry, get_registry
+
+DEFAULT_PLUGINS: dict[str, str] = {
+    "kernel": "cubic_spline",
+    "density": "continuity",
+    "eos": "tait",
+    "pressure_gradient": "symmetric",
+    "viscosity": "monaghan_artificial",
+    "boundary": "dynamic_particles",
+    "integrator": "symplectic",
+    "timestep": "cfl",
+}
+"""The scheme used for a family the config leaves out (referenced by name only)."""
+
+Side = Literal["left", "right", "bottom", "top", "back", "front"]
+
+
+class Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class Box(Strict):
+    """An axis-aligned box [lower, upper] (m), one entry per dimension."""
+
+    lower: list[float] = Field(description="lower corner (m)")
+    upper: list[float] = Field(description="upper corner (m)")
+
+
+class FluidBlock(Strict):
+    box: Box = Field(description="region filled with fluid particles on a lattice of spacing dx")
+
+
+class Tank(Strict):
+    """Walls around the box ``inner``: ``layers`` rows of boundary particles outside it."""
+
+    inner: Box = Field(description="the region the walls enclose (m)")
+    layers: int = Field(3, ge=1, le=10, description="rows of boundary particles")
+    open: list[Side] = Field(default_factory=lambda: ["top"], description="sides without a wall")
+
+
+class Scene(Strict):
+    dimension: Literal[1, 2, 3] = Field(description="spatial dimension")
+    dx: float = Field(gt=0, description="initial particle spacing (m)")
+    rho0: float = Field(1000.0, gt=0, description="reference density of the fluid (kg/m^3)")
+    gravity: Optional[list[float]] = Field(None, description="body acceleration (m/s^2); zero if omitted")
+    fluid: list[FluidBlock] = Field(min_length=1, description="fluid regions")
+    walls: list[Tank] = Field(default_factory=list, description="wall regions")
+
+
+class RunSettings(Strict):
+    t_end: float = Field(gt=0, description="simulated end time (s)")
+    max_steps: Optional[int] = Field(None, ge=1, description="stop after this many steps")
+    progress: bool = Field(True, description="show a progress bar on stderr")
+
+
+class OutputSettings(Strict):
+    every: float = Field(gt=0, description="simulated time between snapshots (s)")
+    dir: Optional[str] = Field(None, description="output folder; default runs/<config name>")
+
+
+class TopLevel(Strict):
+    scene: Scene
+    physics: dict[str, Any] = Field(default_factory=dict, description="one plugin section per family")
+    run: RunSettings
+    output: OutputSettings
+
+
+@dataclass
+class ResolvedConfig:
+    """A validated config: the resolved dict (every default filled in) and the plugin objects."""
+
+    data: dict[str, Any]
+    scene: Scene
+    run: RunSettings
+    output: OutputSettings
+    plugins: dict[str, Plugin]
+    source: str
+
+    def to_yaml(self) -> str:
+        return yaml.safe_dump(self.data, sort_keys=False, default_flow_style=None)
+
+
+def _format_loc(loc: tuple[Any, ...] | list[Any]) -> str:
+    return ".".join(str(part) for part in loc)
+
+
+def _allowed_keys(model: type[BaseModel], loc: tuple[Any, ...]) -> list[str]:
+    """Field names of the (nested) model that ``loc`` points into, for did-you-mean."""
+    current: Any = model
+    for part in loc:
+        if isinstance(part, int):
+            continue
+        if not (isinstance(current, type) and issubclass(current, BaseModel)) or part not in current.model_fields:
+            return []
+        annotation = current.model_fields[part].annotation
+        while typing.get_origin(annotation) in (list, typing.Union, Optional):
+            args = [a for a in typing.get_args(annotation) if a is not type(None)]
+            annotation = args[0] if args else None
+        current = annotation
+    if isinstance(current, type) and issubclass(current, BaseModel):
+        return list(current.model_fields)
+    return []
+
+
+def format_validation_error(exc: ValidationError, model: type[BaseModel], prefix: tuple[Any, ...], source: str) -> str:
+    lines = []
+    for err in exc.errors():
+        loc = tuple(err["loc"])
+        path = _format_loc(prefix + loc)
+        if err["type"] == "extra_forbidden":
+            allowed = _allowed_keys(model, loc[:-1])
+            text = f"unknown key {loc[-1]!r}"
+            close = difflib.get_close_matches(str(loc[-1]), allowed, n=1, cutoff=0.5)
+            if close:
+                text += f"; did you mean {close[0]!r}?"
+            if allowed:
+                text += f" (allowed: {', '.join(allowed)})"
+        elif err["type"] == "missing":
+            text = "required key is missing"
+        else:
+            text = f"{err['msg']} (got {err.get('input')!r})"
+        lines.append(f"{source}: {path}: {text}")
+    return "\n".join(lines)
+
+
+def read_yaml(path: str | Path) -> dict[str, Any]:
+    """Read a YAML mapping with the safe loader; errors name the file and the line."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ConfigError(f"{path}: no such config file") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ConfigError(f"{path}: cannot read config: {exc}") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "unknown position"
+        raise ConfigError(f"{path}: malformed YAML at {where}: {exc.problem or exc}") from None
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{path}: malformed YAML: {exc}") from None
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: a config must be a YAML mapping with keys scene, physics, run, output")
+    return data
+
+
+def apply_overrides(data: dict[str, Any], overrides: list[str]) -> dict[str, Any]:
+    """Apply ``dotted.key=value`` overrides; values are parsed as YAML scalars or lists."""
+    data = copy.deepcopy(data)
+    for item in overrides:
+        key, sep, raw = item.partition("=")
+        if not sep or not key.strip():
+            raise ConfigError(f"--set {item!r}: expected dotted.key=value")
+        try:
+            value = yaml.safe_load(raw)
+        except yaml.YAMLError:
+            raise ConfigError(f"--set {item!r}: the value is not valid YAML") from None
+        parts = key.strip().split(".")
+        node: Any = data
+        for depth, part in enumerate(parts[:-1]):
+            if isinstance(node, list) and part.isdigit() and int(part) < len(node):
+                node = node[int(part)]
+                continue
+            if not isinstance(node, dict):
+                raise ConfigError(f"--set {item!r}: {'.'.join(parts[:depth])} is not a mapping")
+            if isinstance(node.get(part), str) and parts[0] == "physics":
+                node[part] = {"name": node[part]}
+            node = node.setdefault(part, {})
+        last = parts[-1]
+        if isinstance(node, list) and last.isdigit() and int(last) < len(node):
+            node[int(last)] = value
+        elif isinstance(node, dict):
+            node[last] = value
+        else:
+            raise ConfigError(f"--set {item!r}: {'.'.join(parts[:-1])} is not a mapping")
+    return data
+
+
+def _check_scene_shapes(scene: Scene, source: str) -> None:
+    dim = scene.dimension
+
+    def check_box(box: Box, path: str) -> None:
+        for corner in ("lower", "upper"):
+            if len(getattr(box, corner)) != dim:
+                raise ConfigError(f"{source}: {path}.{corner}: needs {dim} coordinates (scene.dimension = {dim})")
+        if any(u <= lo for lo, u in zip(box.lower, box.upper)):
+            raise ConfigError(f"{source}: {path}: upper must exceed lower in every coordinate")
+
+    if scene.gravity is not None and len(scene.gravity) != dim:
+        raise ConfigError(f"{source}: scene.gravity: needs {dim} components (scene.dimension = {dim})")
+    for k, block in enumerate(scene.fluid):
+        check_box(block.box, f"scene.fluid.{k}.box")
+    for k, tank in enumerate(scene.walls):
+        check_box(tank.inner, f"scene.walls.{k}.inner")
+        allowed = {1: {"left", "right"}, 2: {"left", "right", "bottom", "top"}}.get(dim)
+        bad = [s for s in tank.open if allowed is not None and s not in allowed]
+        if bad:
+            raise ConfigError(f"{source}: scene.walls.{k}.open: {bad} are not sides of a {dim}D box")
+
+
+def _resolve_plugin(registry: Registry, family: str, section: Any, source: str) -> tuple[Plugin, dict[str, Any]]:
+    path = f"physics.{family}"
+    if section is None:
+        section = {"name": DEFAULT_PLUGINS[family]}
+    elif isinstance(section, str):
+        section = {"name": section}
+    elif not isinstance(section, dict):
+        raise ConfigError(f"{source}: {path}: expected a plugin name or a mapping with 'name'")
+    section = dict(section)
+    name = section.pop("name", DEFAULT_PLUGINS[family])
+    info = registry.get(family, str(name), key_path=f"{source}: {path}.name")
+    try:
+        params = info.cls.Parameters.model_validate(section)
+    except ValidationError as exc:
+        raise ConfigError(format_validation_error(exc, info.cls.Parameters, ("physics", family), source)) from None
+    return info.cls(params), {"name": info.name, **params.model_dump(mode="json")}
+
+
+def resolve(data: dict[str, Any], source: str = "<config>") -> ResolvedConfig:
+    """Validate a raw config mapping and fill in every default."""
+    try:
+        top = TopLevel.model_validate(data)
+    except ValidationError as exc:
+        raise ConfigError(format_validation_error(exc, TopLevel, (), source)) from None
+    _check_scene_shapes(top.scene, source)
+    unknown = [f for f in top.physics if f not in FAMILIES]
+    if unknown:
+        close = difflib.get_close_matches(unknown[0], list(FAMILIES), n=1, cutoff=0.5)
+        hint = f"; did you mean {close[0]!r}?" if close else ""
+        raise ConfigError(f"{source}: physics.{unknown[0]}: unknown plugin family{hint} (families: {', '.join(FAMILIES)})")
+    registry = get_registry()
+    plugins: dict[str, Plugin] = {}
+    physics: dict[str, Any] = {}
+    for family in FAMILIES:
+        plugins[family], physics[family] = _resolve_plugin(registry, family, top.physics.get(family), source)
+    resolved = {
+        "scene": top.scene.model_dump(mode="json"),
+        "physics": physics,
+        "run": top.run.model_dump(mode="json"),
+        "output": top.output.model_dump(mode="json"),
+    }
+    return ResolvedConfig(resolved, top.scene, top.run, top.output, plugins, source)
+
+
+def load_config(path: str | Path, overrides: list[str] | None = None) -> ResolvedConfig:
+    """Read, override and validate a config file (the Python face of ``sphfw validate``)."""
+    data = apply_overrides(read_yaml(path), list(overrides or []))
+    return resolve(data, source=str(path))
+
+
+def json_schema() -> dict[str, Any]:
+    """JSON Schema of a whole config, built from the installed plugins' parameter models."""
+    schema = TopLevel.model_json_schema()
+    registry = get_registry()
+    families: dict[str, Any] = {}
+    for family, description in FAMILIES.items():
+        choices = []
+        for name in registry.names(family):
+            sub = registry.plugins[family][name].cls.Parameters.model_json_schema()
+            sub.setdefault("properties", {})["name"] = {"const": name}
+            sub["required"] = ["name", *sub.get("required", [])]
+            sub["title"] = name
+            choices.append(sub)
+        families[family] = {
+            "description": f"{description}; default {DEFAULT_PLUGINS[family]!r}",
+            "anyOf": [{"type": "string", "enum": registry.names(family)}, *choices],
+        }
+    schema["properties"]["physics"] = {
+        "type": "object",
+        "additionalProperties": False,
+        "properties": families,
+        "description": "one plugin per family",
+    }
+    return schema

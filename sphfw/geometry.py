@@ -1,0 +1,56 @@
+"""Particle generators: lattice-filled boxes and layered walls, in 1, 2 and 3 dimensions.
+
+Particles sit at cell centres of a Cartesian lattice of spacing dx, so a fluid box and the
+walls around it (``wall_layers`` of the same box) share one lattice and never overlap.
+"""
+from __future__ import annotations
+
+from typing import Sequence
+
+import numpy as np
+
+AXIS_SIDES = (("left", "right"), ("bottom", "top"), ("back", "front"))
+"""Names of the lower and upper side along each axis; in 3D the vertical axis is z."""
+
+
+def _side_names(dim: int) -> tuple[tuple[str, str], ...]:
+    if dim == 3:
+        return (("left", "right"), ("back", "front"), ("bottom", "top"))
+    return AXIS_SIDES[:dim]
+
+
+def lattice(lower: Sequence[float], upper: Sequence[float], dx: float) -> np.ndarray:
+    """Cell centres of the lattice of spacing dx filling [lower, upper]; shape (N, D)."""
+    lower = np.asarray(lower, dtype=float)
+    upper = np.asarray(upper, dtype=float)
+    counts = np.maximum(np.round((upper - lower) / dx).astype(int), 0)
+    axes = [lo + dx * (0.5 + np.arange(n)) for lo, n in zip(lower, counts)]
+    grid = np.meshgrid(*axes, indexing="ij")
+    return np.ascontiguousarray(np.stack([g.ravel() for g in grid], axis=1))
+
+
+def filled_box(lower: Sequence[float], upper: Sequence[float], dx: float) -> np.ndarray:
+    """Fluid particles filling a box."""
+    return lattice(lower, upper, dx)
+
+
+def wall_layers(lower: Sequence[float], upper: Sequence[float], dx: float, layers: int, open_sides: Sequence[str] = ()) -> np.ndarray:
+    """``layers`` rows of wall particles around the box [lower, upper], leaving ``open_sides`` open."""
+    lower = np.asarray(lower, dtype=float)
+    upper = np.asarray(upper, dtype=float)
+    thickness = layers * dx
+    outer_lo = lower.copy()
+    outer_hi = upper.copy()
+    for axis, (lo_name, hi_name) in enumerate(_side_names(len(lower))):
+        if lo_name not in open_sides:
+            outer_lo[axis] -= thickness
+        if hi_name not in open_sides:
+            outer_hi[axis] += thickness
+    points = lattice(outer_lo, outer_hi, dx)
+    inside = np.all((points > lower) & (points < upper), axis=1)
+    return np.ascontiguousarray(points[~inside])
+
+
+def particle_mass(rho0: float, dx: float, dim: int) -> float:
+    """Mass of a particle owning a lattice cell: m = rho0 dx^D."""
+    return rho0 * dx**dim

@@ -1,0 +1,59 @@
+"""Particle data as a struct of contiguous float64 arrays, one per field."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+FLUID = 0
+BOUNDARY = 1
+KIND_NAMES = {FLUID: "fluid", BOUNDARY: "boundary"}
+
+
+@dataclass
+class State:
+    """Everything that evolves: particle fields, their rates, time and step.
+
+    ``fields`` holds x (N, D), v (N, D), rho, p, c, m, h, kind and id; ``rates`` holds dv
+    and the rate of every other evolved field (e.g. drho), plus per-particle reductions of
+    the last force pass (``nn`` neighbour count, ``rmin`` closest neighbour, ``vsig``).
+    """
+
+    fields: dict[str, np.ndarray]
+    rates: dict[str, np.ndarray] = field(default_factory=dict)
+    evolved: tuple[str, ...] = ("x", "v")
+    time: float = 0.0
+    step: int = 0
+
+    @property
+    def n(self) -> int:
+        return int(self.fields["x"].shape[0])
+
+    @property
+    def dimension(self) -> int:
+        return int(self.fields["x"].shape[1])
+
+    def rate_of(self, name: str) -> np.ndarray:
+        """Time derivative of an evolved field: v for x, rates['d<name>'] otherwise."""
+        return self.fields["v"] if name == "x" else self.rates["d" + name]
+
+    def copy_evolved(self) -> dict[str, np.ndarray]:
+        return {name: self.fields[name].copy() for name in self.evolved}
+
+
+def make_particles(fluid: np.ndarray, walls: np.ndarray, mass: float, rho0: float, h: float) -> dict[str, np.ndarray]:
+    """Fields of a scene with fluid particles first, then wall particles, at rest at rho0."""
+    x = np.ascontiguousarray(np.concatenate([fluid, walls]), dtype=np.float64)
+    n = x.shape[0]
+    kind = np.concatenate([np.full(len(fluid), FLUID), np.full(len(walls), BOUNDARY)]).astype(np.int64)
+    return {
+        "x": x,
+        "v": np.zeros_like(x),
+        "rho": np.full(n, rho0),
+        "p": np.zeros(n),
+        "c": np.zeros(n),
+        "m": np.full(n, mass),
+        "h": np.full(n, h),
+        "kind": kind,
+        "id": np.arange(n, dtype=np.int64),
+    }

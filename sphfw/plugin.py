@@ -1,0 +1,186 @@
+"""The plugin interface: what a plugin of each family gives the assembler.
+
+A plugin is a small class, discovered through an entry point of group ``sphfw.<family>``.
+It carries a pydantic model of its parameters (``Parameters``), a docstring with its
+reference and equation, and either numba-compilable *terms* (physics the assembler fuses
+into the compiled passes) or plain Python hooks (integrators, time-step control).
+
+Terms are module-level ``@njit`` functions with fixed leading arguments, followed by the
+particle arrays named in ``reads`` (in that order) and a tuple of float64 run-time
+parameters:
+
+* ``stage="sum"`` and ``stage="force"`` (neighbour passes):
+  ``f(i, j, r, w, xij, vij, gradw, *reads, params)`` where ``xij = x_i - x_j``,
+  ``vij = v_i - v_j`` and ``gradw = grad_i W_ij`` are tuples of length D, ``w = W_ij``.
+  A scalar target (``rho``, ``drho``, ``vsig``) receives a float, summed or max-reduced
+  over neighbours; the vector target ``dv`` receives ``(a, b, c)`` meaning
+  ``dv_i += a gradw + b xij + c vij``, the form every pair force of the catalogue so far has.
+* ``stage="particle"``: ``f(i, *reads, params)`` returns one float per name in ``writes``.
+
+Run-time parameters are returned by :meth:`Plugin.runtime_parameters`, so a parameter
+change never recompiles; the compiled code depends only on the choice of plugins.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Callable, ClassVar, Literal
+
+from pydantic import BaseModel, ConfigDict
+
+Stage = Literal["sum", "particle", "force"]
+Pairs = Literal["interior", "fluid_wall"]
+Reduction = Literal["sum", "max"]
+
+PARTICLE_FIELDS = ("x", "v", "rho", "p", "c", "m", "h", "kind")
+"""Per-particle arrays a term may read. ``kind`` is 0 for fluid, 1 for boundary."""
+
+
+class Parameters(BaseModel):
+    """Base of every plugin's parameter model: unknown keys are errors, not ignored."""
+
+    model_config = ConfigDict(extra="forbid", validate_assignment=True)
+
+
+class NoParameters(Parameters):
+    """For plugins without parameters."""
+
+
+@dataclass(frozen=True)
+class Term:
+    """One contribution of a plugin to a compiled pass.
+
+    ``func`` is a module-level numba ``@njit`` function; the generated code imports it by
+    its module and name, so its source is part of the compiled-code cache key.
+    """
+
+    stage: Stage
+    func: Callable[..., Any]
+    reads: tuple[str, ...] = ()
+    target: str = ""
+    writes: tuple[str, ...] = ()
+    pairs: Pairs = "interior"
+    reduction: Reduction = "sum"
+
+    def __post_init__(self) -> None:
+        unknown = [f for f in self.reads if f not in PARTICLE_FIELDS]
+        if unknown:
+            raise ValueError(f"term {self.func}: unknown particle fields {unknown}")
+        if self.stage == "particle" and not self.writes:
+            raise ValueError(f"particle term {self.func} must declare what it writes")
+        if self.stage != "particle" and not self.target:
+            raise ValueError(f"pair term {self.func} must declare its target")
+
+    @property
+    def python_function(self) -> Callable[..., Any]:
+        return getattr(self.func, "py_func", self.func)
+
+
+@dataclass
+class SceneContext:
+    """What plugins may ask of the scene when they turn parameters into run-time numbers."""
+
+    dimension: int
+    dx: float
+    h: float
+    rho0: float
+    gravity: tuple[float, ...]
+    fluid_height: float
+    sound_speed: float = 0.0
+
+
+class Plugin:
+    """Base class of every plugin. Subclasses set ``Parameters`` and document their reference."""
+
+    family: ClassVar[str] = ""
+    Parameters: ClassVar[type[Parameters]] = NoParameters
+
+    def __init__(self, params: Parameters) -> None:
+        self.params = params
+
+    def terms(self) -> list[Term]:
+        """Compiled contributions of this plugin; none by default."""
+        return []
+
+    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
+        """Numbers handed to this plugin's terms at run time, as a tuple of floats."""
+        return ()
+
+
+class KernelPlugin(Plugin):
+    """Smoothing kernel W(r, h) = sigma_D / h^D * shape(r/h), zero for r/h >= support.
+
+    ``shape(q, dim)`` and ``dshape(q, dim)`` (its derivative in q) are module-level ``@njit``
+    functions; ``normalisation(dim)`` returns sigma_D.
+    """
+
+    family = "kernel"
+    support: ClassVar[float] = 2.0
+    shape: ClassVar[Callable[..., float]]
+    dshape: ClassVar[Callable[..., float]]
+
+    def normalisation(self, dim: int) -> float:
+        raise NotImplementedError
+
+    @property
+    def h_factor(self) -> float:
+        return float(self.params.h_factor)  # type: ignore[attr-defined]
+
+
+class DensityPlugin(Plugin):
+    """Density formulation. ``evolves_density`` is true when rho is integrated in time."""
+
+    family = "density"
+    evolves_density: ClassVar[bool] = False
+
+
+class EOSPlugin(Plugin):
+    """Equation of state: a particle term writing ``p`` and ``c`` from ``rho``."""
+
+    family = "eos"
+
+    def sound_speed(self, ctx: SceneContext) -> float:
+        """The reference sound speed c0 this EOS implies for the scene (time-step control)."""
+        raise NotImplementedError
+
+
+class ViscosityPlugin(Plugin):
+    family = "viscosity"
+
+    def kinematic_viscosity(self, ctx: SceneContext) -> float:
+        """Physical kinematic viscosity nu for the viscous time-step condition (0 if none)."""
+        return 0.0
+
+
+class PressureGradientPlugin(Plugin):
+    family = "pressure_gradient"
+
+
+class BoundaryPlugin(Plugin):
+    """Wall treatment. ``walls_in_sums``: boundary particles take part in the interior terms
+    (density, continuity, EOS, pressure) as dynamic boundary particles do; otherwise they act
+    on the fluid only through this plugin's ``fluid_wall`` terms."""
+
+    family = "boundary"
+    walls_in_sums: ClassVar[bool] = True
+
+
+class TimestepPlugin(Plugin):
+    family = "timestep"
+
+    def time_step(self, state: Any, ctx: SceneContext, kinematic_viscosity: float) -> tuple[float, str]:
+        """Return (dt, name of the limiting condition) from the state's latest rates."""
+        raise NotImplementedError
+
+
+class IntegratorPlugin(Plugin):
+    """Advances the state by dt, calling ``evaluate(state)`` as often as its scheme needs.
+
+    ``evaluate`` fills ``state.rates`` (``dv`` and the rates of other evolved fields) for the
+    current ``state.fields``. The rates at the start of the step are already in ``state.rates``.
+    """
+
+    family = "integrator"
+    evaluations_per_step: ClassVar[int] = 1
+
+    def step(self, state: Any, dt: float, evaluate: Callable[[Any], None]) -> None:
+        raise NotImplementedError

@@ -1,0 +1,101 @@
+"""Plugin registry: families discovered from entry-point groups ``sphfw.<family>``.
+
+Modelled on xarray's backend entry points: every installed distribution may add plugins to a
+family; a plugin that fails to import is reported (``broken``) and the others still work; two
+distributions registering the same name in one family is an error naming both.
+"""
+from __future__ import annotations
+
+import difflib
+import warnings
+from dataclasses import dataclass, field
+from functools import lru_cache
+from importlib.metadata import EntryPoint, entry_points
+
+from .errors import ConfigError
+from .plugin import Plugin
+
+FAMILIES: dict[str, str] = {
+    "kernel": "smoothing kernel W(r, h)",
+    "density": "density formulation (summation or continuity)",
+    "eos": "equation of state p(rho)",
+    "pressure_gradient": "discrete pressure-gradient term of the momentum equation",
+    "viscosity": "viscosity model",
+    "boundary": "wall treatment",
+    "integrator": "time integrator",
+    "timestep": "time-step control",
+}
+"""Every plugin family, in the order the assembler composes them."""
+
+
+@dataclass(frozen=True)
+class PluginInfo:
+    name: str
+    family: str
+    package: str
+    value: str
+    cls: type[Plugin]
+
+
+@dataclass
+class Registry:
+    plugins: dict[str, dict[str, PluginInfo]] = field(default_factory=dict)
+    broken: list[tuple[str, str, str, str]] = field(default_factory=list)
+    """(family, name, package, error) of entry points that failed to load."""
+
+    def names(self, family: str) -> list[str]:
+        return sorted(self.plugins.get(family, {}))
+
+    def get(self, family: str, name: str, key_path: str = "") -> PluginInfo:
+        """Look a plugin up; an unknown name is a ConfigError listing what is installed."""
+        if family not in FAMILIES:
+            raise ConfigError(f"unknown plugin family {family!r}; families: {', '.join(FAMILIES)}")
+        found = self.plugins.get(family, {})
+        if name in found:
+            return found[name]
+        where = f"{key_path}: " if key_path else ""
+        installed = ", ".join(sorted(found)) or "none"
+        message = f"{where}unknown {family} plugin {name!r}; installed: {installed}."
+        close = difflib.get_close_matches(str(name), list(found), n=1, cutoff=0.5)
+        if close:
+            message += f" Did you mean {close[0]!r}?"
+        for b_family, b_name, b_package, b_error in self.broken:
+            if b_family == family and b_name == name:
+                message += f" ({name!r} from {b_package} is installed but failed to load: {b_error})"
+        raise ConfigError(message)
+
+
+def _distribution_name(ep: EntryPoint) -> str:
+    dist = getattr(ep, "dist", None)
+    return dist.name if dist is not None else "<unknown distribution>"
+
+
+def _load_family(registry: Registry, family: str) -> None:
+    found: dict[str, PluginInfo] = {}
+    for ep in entry_points(group=f"sphfw.{family}"):
+        package = _distribution_name(ep)
+        if ep.name in found and found[ep.name].value != ep.value:
+            other = found[ep.name].package
+            raise ConfigError(
+                f"{family} plugin {ep.name!r} is registered twice: by {other} ({found[ep.name].value}) "
+                f"and by {package} ({ep.value}); uninstall one of them"
+            )
+        try:
+            cls = ep.load()
+            if not (isinstance(cls, type) and issubclass(cls, Plugin) and cls.family == family):
+                raise TypeError(f"{ep.value} is not a sphfw {family} plugin class")
+        except Exception as exc:  # a broken third-party plugin must not take the others down
+            registry.broken.append((family, ep.name, package, f"{type(exc).__name__}: {exc}"))
+            warnings.warn(f"sphfw: {family} plugin {ep.name!r} from {package} failed to load: {exc}", stacklevel=2)
+            continue
+        found[ep.name] = PluginInfo(ep.name, family, package, ep.value, cls)
+    registry.plugins[family] = found
+
+
+@lru_cache(maxsize=1)
+def get_registry() -> Registry:
+    """The registry of every installed plugin, discovered once per process."""
+    registry = Registry()
+    for family in FAMILIES:
+        _load_family(registry, family)
+    return registry

@@ -1,0 +1,163 @@
+"""Build a scene from a resolved config, evaluate the compiled passes, and run the time loop."""
+from __future__ import annotations
+
+import logging
+import time as wallclock
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from . import geometry
+from .assembly import CELL_ARGS, PASS_FIELDS, SCRATCH_PREFIX, CompiledScheme, load_scheme
+from .config import ResolvedConfig
+from .errors import ConfigError, InstabilityError
+from .neighbours import build_cells
+from .particles import FLUID, State, make_particles
+from .plugin import EOSPlugin, IntegratorPlugin, KernelPlugin, SceneContext, TimestepPlugin, ViscosityPlugin
+
+log = logging.getLogger("sphfw")
+
+
+def scene_context(cfg: ResolvedConfig) -> SceneContext:
+    """Scene numbers plugins derive their run-time parameters from (h, g, H, c0)."""
+    scene = cfg.scene
+    kernel = cfg.plugins["kernel"]
+    assert isinstance(kernel, KernelPlugin)
+    dim = scene.dimension
+    gravity = tuple(float(g) for g in (scene.gravity or [0.0] * dim))
+    g_norm = float(np.linalg.norm(gravity))
+    axis = int(np.argmax(np.abs(gravity))) if g_norm > 0 else dim - 1
+    height = max(b.box.upper[axis] - b.box.lower[axis] for b in scene.fluid)
+    ctx = SceneContext(dim, scene.dx, kernel.h_factor * scene.dx, scene.rho0, gravity, float(height))
+    eos = cfg.plugins["eos"]
+    assert isinstance(eos, EOSPlugin)
+    ctx.sound_speed = eos.sound_speed(ctx)
+    return ctx
+
+
+def build_particles(cfg: ResolvedConfig, ctx: SceneContext) -> dict[str, np.ndarray]:
+    scene = cfg.scene
+    dim = scene.dimension
+    empty = np.zeros((0, dim))
+    fluid = np.concatenate([geometry.filled_box(b.box.lower, b.box.upper, scene.dx) for b in scene.fluid] or [empty])
+    walls = np.concatenate(
+        [geometry.wall_layers(t.inner.lower, t.inner.upper, scene.dx, t.layers, t.open) for t in scene.walls] or [empty]
+    )
+    if len(fluid) == 0:
+        raise ConfigError(f"{cfg.source}: scene.fluid: the fluid boxes hold no particle at dx = {scene.dx}")
+    mass = geometry.particle_mass(scene.rho0, scene.dx, dim)
+    return make_particles(fluid, walls, mass, scene.rho0, ctx.h)
+
+
+def _padded(values: tuple[float, ...]) -> tuple[float, ...]:
+    """Run-time parameters as a non-empty float tuple (one numba type per length)."""
+    return tuple(float(v) for v in values) or (0.0,)
+
+
+@dataclass
+class Evaluator:
+    """Calls the compiled passes: fills ``state.rates`` for the current ``state.fields``."""
+
+    scheme: CompiledScheme
+    kernel_sigma: float
+    cell_size: float
+    params: list[tuple[float, ...]]
+    gravity: tuple[float, ...]
+    scratch: dict[str, np.ndarray] = field(default_factory=dict)
+    evaluations: int = 0
+
+    def __call__(self, state: State) -> None:
+        f = state.fields
+        cells = build_cells(f["x"], self.cell_size)
+        common = [f[name] for name in PASS_FIELDS]
+        common += [getattr(cells, name) for name in CELL_ARGS]
+        common += [self.kernel_sigma, *self.params]
+        module = self.scheme.module
+        if self.scheme.has_sum_pass:
+            outputs = [self.scratch[t] for t in self.scheme.source.sum_targets]
+            module.sum_pass(*common, *outputs)
+            for target, new in zip(self.scheme.source.sum_targets, outputs):
+                np.copyto(f[target], new)
+        module.particle_pass(*common)
+        r = state.rates
+        module.force_pass(*common, self.gravity, r["dv"], *(r[t] for t in self.scheme.source.force_targets), r["nn"], r["rmin"])
+        self.evaluations += 1
+
+
+def prepare(cfg: ResolvedConfig) -> tuple[State, Evaluator, SceneContext]:
+    """Particles, compiled passes and context of a config, ready to step."""
+    ctx = scene_context(cfg)
+    fields = build_particles(cfg, ctx)
+    plugins = cfg.plugins
+    scheme = load_scheme(plugins, ctx.dimension)
+    kernel = plugins["kernel"]
+    assert isinstance(kernel, KernelPlugin)
+    n, dim = fields["x"].shape
+    params = [_padded(plugins[family].runtime_parameters(ctx)) for family in scheme.source.families_with_terms]
+    evaluator = Evaluator(
+        scheme,
+        kernel.normalisation(dim),
+        kernel.support * float(fields["h"].max()),
+        params,
+        ctx.gravity,
+        {t: np.empty(n) for t in scheme.source.sum_targets},
+    )
+    rates: dict[str, np.ndarray] = {"dv": np.zeros((n, dim)), "nn": np.zeros(n, dtype=np.int64), "rmin": np.zeros(n)}
+    rates.update({t: np.zeros(n) for t in scheme.source.force_targets})
+    evolved = ("x", "v") + tuple(t[1:] for t in scheme.source.force_targets if t.startswith("d") and t[1:] in fields)
+    return State(fields, rates, evolved), evaluator, ctx
+
+
+def check_health(state: State) -> None:
+    """Stop with exit code 3 at the first non-finite evolved value (full checks: issue 9)."""
+    for name in state.evolved:
+        arr = state.fields[name]
+        bad = ~np.isfinite(arr if arr.ndim == 1 else arr.sum(axis=1))
+        if bad.any():
+            ids = state.fields["id"][bad][:10].tolist()
+            raise InstabilityError(
+                f"check 'finite' failed at step {state.step}, t = {state.time:.6g} s: "
+                f"non-finite {name} for {int(bad.sum())} particles, first ids {ids}"
+            )
+
+
+def diagnostics_row(state: State, dt: float, limit: str, wall: float) -> dict[str, Any]:
+    """Conserved and monitored quantities of the fluid at the current time."""
+    f = state.fields
+    fluid = f["kind"] == FLUID
+    m = f["m"][fluid]
+    v = f["v"][fluid]
+    speed = np.sqrt((v * v).sum(axis=1))
+    nn = state.rates["nn"][fluid]
+    return {
+        "time": state.time,
+        "step": state.step,
+        "dt": dt,
+        "dt_limit": limit,
+        "mass": float(m.sum()),
+        "momentum": (m[:, None] * v).sum(axis=0),
+        "kinetic_energy": float(0.5 * (m * speed**2).sum()),
+        "max_speed": float(speed.max(initial=0.0)),
+        "max_density": float((f["rho"][fluid]).max(initial=0.0)),
+        "min_density": float((f["rho"][fluid]).min(initial=0.0)),
+        "neighbours_mean": float(nn.mean()) if nn.size else 0.0,
+        "neighbours_min": int(nn.min(initial=0)),
+        "neighbours_max": int(nn.max(initial=0)),
+        "min_pair_distance": float(state.rates["rmin"].min(initial=np.inf)),
+        "wall_time": wall,
+    }
+
+
+def time_step(cfg: ResolvedConfig, state: State, ctx: SceneContext) -> tuple[float, str]:
+    timestep = cfg.plugins["timestep"]
+    viscosity = cfg.plugins["viscosity"]
+    assert isinstance(timestep, TimestepPlugin) and isinstance(viscosity, ViscosityPlugin)
+    return timestep.time_step(state, ctx, viscosity.kinematic_viscosity(ctx))
+
+
+def integrator_of(cfg: ResolvedConfig) -> IntegratorPlugin:
+    integrator = cfg.plugins["integrator"]
+    assert isinstance(integrator, IntegratorPlugin)
+    return integrator
