@@ -120,5 +120,3 @@ def schema() -> None:
     click.echo(json.dumps(json_schema(), indent=2))
 
 
-if __name__ == "__main__":  # pragma: no cover
-    main()

@@ -66,6 +66,9 @@ class Scene(Strict):
     gravity: Optional[list[float]] = Field(None, description="body acceleration (m/s^2); zero if omitted")
     fluid: list[FluidBlock] = Field(min_length=1, description="fluid regions")
     walls: list[Tank] = Field(default_factory=list, description="wall regions")
+    hydrostatic_start: bool = Field(
+        True, description="start at the hydrostatic pressure rho0 |g| depth below the highest fluid surface"
+    )
 
 
 class RunSettings(Strict):

@@ -25,6 +25,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Callable, ClassVar, Literal
 
+import numpy as np
 from pydantic import BaseModel, ConfigDict
 
 Stage = Literal["sum", "particle", "force"]
@@ -110,7 +111,8 @@ class KernelPlugin(Plugin):
     """Smoothing kernel W(r, h) = sigma_D / h^D * shape(r/h), zero for r/h >= support.
 
     ``shape(q, dim)`` and ``dshape(q, dim)`` (its derivative in q) are module-level ``@njit``
-    functions; ``normalisation(dim)`` returns sigma_D.
+    functions, set on the class with ``staticmethod`` (a numba dispatcher would otherwise bind
+    as a method); ``normalisation(dim)`` returns sigma_D.
     """
 
     family = "kernel"
@@ -140,6 +142,10 @@ class EOSPlugin(Plugin):
 
     def sound_speed(self, ctx: SceneContext) -> float:
         """The reference sound speed c0 this EOS implies for the scene (time-step control)."""
+        raise NotImplementedError
+
+    def density_for_pressure(self, p: np.ndarray, ctx: SceneContext) -> np.ndarray:
+        """The inverse of the EOS at rest, used to start a scene in hydrostatic balance."""
         raise NotImplementedError
 
 

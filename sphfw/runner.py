@@ -9,14 +9,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 from tqdm import tqdm
 
 from . import __version__
 from .config import ResolvedConfig
 from .errors import InstabilityError
 from .io import write_diagnostics, write_snapshot, write_text, write_xdmf
-from .simulation import check_health, diagnostics_row, integrator_of, prepare, time_step
+from .simulation import Simulation
 
 log = logging.getLogger("sphfw")
 
@@ -100,17 +99,15 @@ def run(cfg: ResolvedConfig, outdir: Path | None = None, progress: bool | None =
 
 def _run(cfg: ResolvedConfig, outdir: Path, show_progress: bool) -> RunResult:
     t0 = wallclock.perf_counter()
-    state, evaluate, ctx = prepare(cfg)
-    integrator = integrator_of(cfg)
+    sim = Simulation.from_config(cfg)
+    state, ctx = sim.state, sim.ctx
+    compile_seconds = wallclock.perf_counter() - t0
     log.info("sphfw %s: %d particles (%d fluid), dimension %d, h = %.4g m, c0 = %.4g m/s",
              __version__, state.n, int((state.fields["kind"] == 0).sum()), ctx.dimension, ctx.h, ctx.sound_speed)
-    log.info("compiled passes: %s", evaluate.scheme.path)
-    evaluate(state)
-    compile_seconds = wallclock.perf_counter() - t0
+    log.info("compiled passes: %s", sim.evaluate.scheme.path)
     log.info("set-up and compilation took %.2f s", compile_seconds)
     output = _Output(outdir, {"sphfw_version": __version__, "config": cfg.to_yaml(), "compile_seconds": compile_seconds})
-    dt, limit = time_step(cfg, state, ctx)
-    output.snapshot(state, diagnostics_row(state, dt, limit, 0.0))
+    output.snapshot(state, sim.diagnostics(0.0))
     t_end, every = cfg.run.t_end, cfg.output.every
     max_steps = cfg.run.max_steps or sys.maxsize
     next_output = every
@@ -119,19 +116,12 @@ def _run(cfg: ResolvedConfig, outdir: Path, show_progress: bool) -> RunResult:
                bar_format="{l_bar}{bar}| t={n:.4f}/{total:.4g} s [{elapsed}<{remaining}{postfix}]")
     try:
         while state.time < t_end * (1 - 1e-12) and state.step < max_steps:
-            if state.step > 0:
-                evaluate(state)
-                dt, limit = time_step(cfg, state, ctx)
-            dt = min(dt, t_end - state.time)
-            integrator.step(state, dt, evaluate)
-            state.time += dt
-            state.step += 1
-            check_health(state)
+            sim.advance(min(t_end, next_output))  # land on output times exactly
             if state.step % 50 == 0:
                 bar.update(state.time - bar.n)
                 bar.set_postfix_str(f"step {state.step}, {state.step / (wallclock.perf_counter() - start):.0f} steps/s", refresh=False)
             if state.time >= next_output * (1 - 1e-9):
-                output.snapshot(state, diagnostics_row(state, dt, limit, wallclock.perf_counter() - start))
+                output.snapshot(state, sim.diagnostics(wallclock.perf_counter() - start))
                 next_output += every
         bar.update(state.time - bar.n)
     except InstabilityError:
@@ -143,7 +133,7 @@ def _run(cfg: ResolvedConfig, outdir: Path, show_progress: bool) -> RunResult:
         output.flush()
     step_seconds = wallclock.perf_counter() - start
     if output.snapshots[-1][0] < state.time:
-        output.snapshot(state, diagnostics_row(state, dt, limit, step_seconds))
+        output.snapshot(state, sim.diagnostics(step_seconds))
     result = RunResult(outdir, state.step, state.time, compile_seconds, step_seconds, state.n, len(output.snapshots))
     log.info("finished: %d steps to t = %.6g s in %.2f s (%.3g particle-steps/s), %d snapshots",
              result.steps, result.time, step_seconds, result.particle_steps_per_second, result.snapshots)

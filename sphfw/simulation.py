@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import logging
-import time as wallclock
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -48,7 +47,22 @@ def build_particles(cfg: ResolvedConfig, ctx: SceneContext) -> dict[str, np.ndar
     if len(fluid) == 0:
         raise ConfigError(f"{cfg.source}: scene.fluid: the fluid boxes hold no particle at dx = {scene.dx}")
     mass = geometry.particle_mass(scene.rho0, scene.dx, dim)
-    return make_particles(fluid, walls, mass, scene.rho0, ctx.h)
+    fields = make_particles(fluid, walls, mass, scene.rho0, ctx.h)
+    g = float(np.linalg.norm(ctx.gravity))
+    if scene.hydrostatic_start and g > 0:
+        fields["rho"][:] = hydrostatic_density(cfg, ctx, fields["x"])
+    return fields
+
+
+def hydrostatic_density(cfg: ResolvedConfig, ctx: SceneContext, x: np.ndarray) -> np.ndarray:
+    """Density at rest under gravity: the EOS inverted at p = rho0 |g| depth (zero above the fluid)."""
+    g = np.asarray(ctx.gravity)
+    down = g / np.linalg.norm(g)
+    surface = max(float(np.max(np.array([b.box.lower, b.box.upper]) @ -down)) for b in cfg.scene.fluid)
+    depth = np.maximum(surface - x @ -down, 0.0)
+    eos = cfg.plugins["eos"]
+    assert isinstance(eos, EOSPlugin)
+    return eos.density_for_pressure(ctx.rho0 * np.linalg.norm(g) * depth, ctx)
 
 
 def _padded(values: tuple[float, ...]) -> tuple[float, ...]:
@@ -141,7 +155,7 @@ def diagnostics_row(state: State, dt: float, limit: str, wall: float) -> dict[st
         "kinetic_energy": float(0.5 * (m * speed**2).sum()),
         "max_speed": float(speed.max(initial=0.0)),
         "max_density": float((f["rho"][fluid]).max(initial=0.0)),
-        "min_density": float((f["rho"][fluid]).min(initial=0.0)),
+        "min_density": float((f["rho"][fluid]).min(initial=np.inf)),
         "neighbours_mean": float(nn.mean()) if nn.size else 0.0,
         "neighbours_min": int(nn.min(initial=0)),
         "neighbours_max": int(nn.max(initial=0)),
@@ -150,14 +164,47 @@ def diagnostics_row(state: State, dt: float, limit: str, wall: float) -> dict[st
     }
 
 
-def time_step(cfg: ResolvedConfig, state: State, ctx: SceneContext) -> tuple[float, str]:
-    timestep = cfg.plugins["timestep"]
-    viscosity = cfg.plugins["viscosity"]
-    assert isinstance(timestep, TimestepPlugin) and isinstance(viscosity, ViscosityPlugin)
-    return timestep.time_step(state, ctx, viscosity.kinematic_viscosity(ctx))
+@dataclass
+class Simulation:
+    """A scene ready to step: state, compiled passes and the integrator of a config.
 
+    ``state.rates`` always hold the rates of the current state, so ``dt`` and the
+    diagnostics of the current time are available between steps.
+    """
 
-def integrator_of(cfg: ResolvedConfig) -> IntegratorPlugin:
-    integrator = cfg.plugins["integrator"]
-    assert isinstance(integrator, IntegratorPlugin)
-    return integrator
+    cfg: ResolvedConfig
+    state: State
+    evaluate: Evaluator
+    ctx: SceneContext
+    dt: float = 0.0
+    dt_limit: str = ""
+
+    @classmethod
+    def from_config(cls, cfg: ResolvedConfig) -> "Simulation":
+        state, evaluate, ctx = prepare(cfg)
+        sim = cls(cfg, state, evaluate, ctx)
+        sim.refresh()
+        return sim
+
+    def refresh(self) -> None:
+        """Recompute the rates and the next time step for the current fields."""
+        self.evaluate(self.state)
+        timestep = self.cfg.plugins["timestep"]
+        viscosity = self.cfg.plugins["viscosity"]
+        assert isinstance(timestep, TimestepPlugin) and isinstance(viscosity, ViscosityPlugin)
+        self.dt, self.dt_limit = timestep.time_step(self.state, self.ctx, viscosity.kinematic_viscosity(self.ctx))
+
+    def advance(self, t_stop: float = np.inf) -> float:
+        """One step of the integrator, not beyond ``t_stop``; returns the step size taken."""
+        integrator = self.cfg.plugins["integrator"]
+        assert isinstance(integrator, IntegratorPlugin)
+        dt = min(self.dt, t_stop - self.state.time)
+        integrator.step(self.state, dt, self.evaluate)
+        self.state.time += dt
+        self.state.step += 1
+        check_health(self.state)
+        self.refresh()
+        return dt
+
+    def diagnostics(self, wall: float) -> dict[str, Any]:
+        return diagnostics_row(self.state, self.dt, self.dt_limit, wall)

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from typing import Optional
 
+import numpy as np
 from numba import njit
 from pydantic import Field
 
@@ -31,6 +32,9 @@ class Linear(EOSPlugin):
 
     def sound_speed(self, ctx: SceneContext) -> float:
         return reference_sound_speed(self.params.c0, 10.0, ctx, "c0")  # type: ignore[attr-defined]
+
+    def density_for_pressure(self, p: np.ndarray, ctx: SceneContext) -> np.ndarray:
+        return ctx.rho0 + (p - self.params.background_pressure) / ctx.sound_speed**2  # type: ignore[attr-defined]
 
     def terms(self) -> list[Term]:
         return [Term(stage="particle", func=pressure_and_sound_speed, reads=("rho",), writes=("p", "c"))]

@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 from typing import Optional
 
+import numpy as np
 from numba import njit
 from pydantic import Field
 
@@ -46,6 +47,11 @@ class Tait(EOSPlugin):
 
     def sound_speed(self, ctx: SceneContext) -> float:
         return reference_sound_speed(self.params.c0, 10.0, ctx, "c0")  # type: ignore[attr-defined]
+
+    def density_for_pressure(self, p: np.ndarray, ctx: SceneContext) -> np.ndarray:
+        gamma = self.params.gamma  # type: ignore[attr-defined]
+        b = ctx.sound_speed**2 * ctx.rho0 / gamma
+        return ctx.rho0 * (1.0 + (p - self.params.background_pressure) / b) ** (1.0 / gamma)  # type: ignore[attr-defined]
 
     def terms(self) -> list[Term]:
         return [Term(stage="particle", func=pressure_and_sound_speed, reads=("rho",), writes=("p", "c"))]

@@ -44,8 +44,8 @@ class CubicSpline(KernelPlugin):
     __doc__ = __doc__
     Parameters = CubicSplineParameters
     support = 2.0
-    shape = shape
-    dshape = dshape
+    shape = staticmethod(shape)
+    dshape = staticmethod(dshape)
 
     def normalisation(self, dim: int) -> float:
         return NORMALISATION[dim]

@@ -44,8 +44,8 @@ class WendlandC2(KernelPlugin):
     __doc__ = __doc__
     Parameters = WendlandC2Parameters
     support = 2.0
-    shape = shape
-    dshape = dshape
+    shape = staticmethod(shape)
+    dshape = staticmethod(dshape)
 
     def normalisation(self, dim: int) -> float:
         return NORMALISATION[dim]

@@ -1,0 +1,4 @@
+"""``python -m sphfw`` is the ``sphfw`` command."""
+from .cli import main
+
+main()

@@ -1,0 +1,45 @@
+"""Shared fixtures: small scenes built as config dicts, and a helper to run them in-process."""
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+from typing import Any
+
+import pytest
+import yaml
+
+REPO = Path(__file__).resolve().parents[1]
+CONFIGS = REPO / "configs"
+DATA = Path(__file__).resolve().parent / "data"
+
+
+def load_yaml(path: Path) -> dict[str, Any]:
+    return yaml.safe_load(path.read_text())
+
+
+def small_tank(dx: float = 0.1, depth: float = 0.6, width: float = 0.6, **physics: Any) -> dict[str, Any]:
+    """A coarse 2D hydrostatic tank config as a dict (physics sections as given)."""
+    return {
+        "scene": {
+            "dimension": 2,
+            "dx": dx,
+            "gravity": [0.0, -9.81],
+            "fluid": [{"box": {"lower": [0.0, 0.0], "upper": [width, depth]}}],
+            "walls": [{"inner": {"lower": [0.0, 0.0], "upper": [width, depth * 1.5]}, "layers": 3}],
+        },
+        "physics": copy.deepcopy(physics),
+        "run": {"t_end": 1.0, "progress": False},
+        "output": {"every": 1.0},
+    }
+
+
+@pytest.fixture
+def write_config(tmp_path: Path):  # type: ignore[no-untyped-def]
+    """Write a config dict to a YAML file in tmp_path and return its path."""
+
+    def write(data: dict[str, Any], name: str = "scene.yaml") -> Path:
+        path = tmp_path / name
+        path.write_text(yaml.safe_dump(data, sort_keys=False))
+        return path
+
+    return write

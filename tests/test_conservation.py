@@ -1,0 +1,79 @@
+"""Conservation and consistency of the compiled passes on scenes with known answers."""
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+from conftest import small_tank
+from helpers import run_steps, simulation
+
+from sphfw.particles import FLUID
+from sphfw.registry import get_registry
+
+REG = get_registry()
+FREE_COMBOS = list(itertools.product(
+    REG.names("kernel"), REG.names("density"), REG.names("eos"), REG.names("viscosity"), REG.names("integrator")
+))
+
+
+def free_blob(kernel: str, density: str, eos: str, viscosity: str, integrator: str) -> dict:
+    """A 2D block of fluid with no walls and no gravity: a closed system."""
+    data = small_tank(dx=0.05, kernel=kernel, density=density, viscosity={"name": viscosity},
+                      eos={"name": eos, "c0": 20.0}, integrator=integrator)
+    data["scene"]["gravity"] = None
+    data["scene"]["walls"] = []
+    if viscosity == "monaghan_artificial":
+        data["physics"]["viscosity"]["alpha"] = 0.5
+    return data
+
+
+@pytest.mark.parametrize("kernel,density,eos,viscosity,integrator", FREE_COMBOS)
+def test_momentum_is_conserved_to_round_off(kernel: str, density: str, eos: str, viscosity: str, integrator: str) -> None:
+    sim = simulation(free_blob(kernel, density, eos, viscosity, integrator))
+    f = sim.state.fields
+    rng = np.random.default_rng(3)
+    f["v"][:] = rng.normal(scale=0.5, size=f["v"].shape)
+    sim.refresh()
+    m = f["m"][:, None]
+    p0 = (m * f["v"]).sum(axis=0)
+    scale = (m * np.abs(f["v"])).sum()
+    mass0 = f["m"].sum()
+    run_steps(sim, 40)
+    p1 = (m * f["v"]).sum(axis=0)
+    # Pair forces are antisymmetric bit for bit; only the order of summation differs.
+    assert np.all(np.abs(p1 - p0) < 1e-12 * scale), (p0, p1)
+    assert f["m"].sum() == mass0
+    assert np.abs(f["v"]).max() > 0.1  # the particles really moved and interacted
+
+
+def test_total_mass_is_rho0_times_fluid_volume() -> None:
+    data = small_tank(dx=0.05, depth=0.6, width=0.4)
+    sim = simulation(data)
+    f = sim.state.fields
+    fluid = f["kind"] == FLUID
+    assert f["m"][fluid].sum() == pytest.approx(1000.0 * 0.6 * 0.4, rel=1e-12)
+    run_steps(sim, 20)
+    assert f["m"][fluid].sum() == pytest.approx(1000.0 * 0.6 * 0.4, rel=1e-12)
+
+
+@pytest.mark.parametrize("kernel", REG.names("kernel"))
+def test_summation_and_continuity_agree_on_a_static_lattice(kernel: str) -> None:
+    rho = {}
+    drho = {}
+    for density in ("summation", "continuity"):
+        data = small_tank(dx=0.05, depth=1.0, width=1.0, kernel=kernel, density=density, eos={"name": "tait", "c0": 20.0})
+        data["scene"]["gravity"] = None
+        data["scene"]["walls"] = []
+        sim = simulation(data)
+        x = sim.state.fields["x"]
+        support = sim.evaluate.cell_size
+        interior = np.all((x > support) & (x < 1.0 - support), axis=1)
+        rho[density] = sim.state.fields["rho"][interior]
+        drho[density] = sim.state.rates.get("drho", np.zeros(len(x)))[interior]
+    # Continuity: a lattice at rest has no velocity divergence, so rho stays rho0 exactly.
+    assert np.all(rho["continuity"] == 1000.0) and np.abs(drho["continuity"]).max() < 1e-9
+    # Summation: rho0 * sum_j dx^2 W_ij, off by the kernel's lattice quadrature error
+    # (measured 0.01 % for cubic h=1.3dx, 0.5 % for Wendland C2 h=1.5dx); 1 % bounds both.
+    assert np.abs(rho["summation"] / rho["continuity"] - 1.0).max() < 0.01
+    assert np.ptp(rho["summation"]) < 1e-9 * 1000.0  # identical neighbourhoods, identical sums
