@@ -1,6 +1,7 @@
 """Particle-steps per second of the 2D dam break with 1 and 2 numba threads.
 
-Not a test. Each thread count runs in its own process (numba fixes its thread pool at start),
+Not a test. Each thread count runs in its own process (numba fixes its thread pool at start)
+and all share a fresh compiled-code cache,
 alternating several times so that both see the same machine load; compile time is measured
 apart from stepping (the first process of a scheme compiles, later ones load the cache).
 
@@ -14,7 +15,7 @@ import os
 import statistics
 import subprocess
 import sys
-import time
+import tempfile
 
 PROBE = r"""
 import json, sys, time
@@ -36,8 +37,8 @@ print(json.dumps({"particles": sim.state.n, "steps": steps, "seconds": elapsed, 
 """
 
 
-def measure(config: str, steps: int, threads: int) -> dict:
-    env = dict(os.environ, NUMBA_NUM_THREADS=str(threads))
+def measure(config: str, steps: int, threads: int, cache: str) -> dict:
+    env = dict(os.environ, NUMBA_NUM_THREADS=str(threads), SPHFW_CACHE_DIR=cache)
     proc = subprocess.run([sys.executable, "-c", PROBE, config, str(steps)], capture_output=True, text=True, env=env, check=True)
     return json.loads(proc.stdout.strip().splitlines()[-1])
 
@@ -49,14 +50,14 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args()
 
-    t0 = time.perf_counter()
-    first = measure(args.config, 1, 1)
-    print(f"first process (may compile): set-up {first['setup']:.2f} s, wall {time.perf_counter() - t0:.2f} s")
+    cache = tempfile.mkdtemp(prefix="sphfw-bench-cache-")  # empty: the first process compiles
+    first = measure(args.config, 1, 1, cache)
+    print(f"first process, empty cache: set-up including compilation {first['setup']:.2f} s")
     rates: dict[int, list[float]] = {1: [], 2: []}
     setups: list[float] = []
     for _ in range(args.repeats):
         for threads in (1, 2):
-            r = measure(args.config, args.steps, threads)
+            r = measure(args.config, args.steps, threads, cache)
             rates[threads].append(r["particles"] * r["steps"] / r["seconds"])
             setups.append(r["setup"])
     n = first["particles"]

@@ -3,13 +3,12 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from . import geometry
-from .assembly import CELL_ARGS, PASS_FIELDS, SCRATCH_PREFIX, CompiledScheme, load_scheme
+from .assembly import CELL_ARGS, PASS_FIELDS, CompiledScheme, load_scheme
 from .config import ResolvedConfig
 from .errors import ConfigError, InstabilityError
 from .neighbours import build_cells

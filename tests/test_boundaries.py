@@ -1,7 +1,6 @@
 """Wall treatments keep fluid out; the repulsive force of eq 19 pushes, never pulls."""
 from __future__ import annotations
 
-import numpy as np
 import pytest
 from conftest import small_tank
 from helpers import run_steps, simulation

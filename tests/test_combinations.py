@@ -23,8 +23,12 @@ ALL_COMBINATIONS = list(itertools.product(*(REG.names(slot) for slot in SLOTS)))
 
 @pytest.mark.parametrize(",".join(SLOTS), ALL_COMBINATIONS)
 def test_combination_runs_the_tank_without_nan(kernel: str, density: str, eos: str, viscosity: str, boundary: str, integrator: str) -> None:
-    data = small_tank(dx=0.05, depth=0.5, width=0.5, kernel=kernel, density=density, eos=eos,
-                      viscosity=viscosity, boundary=boundary, integrator=integrator)
+    # A free surface cannot hold tension. Summation density under-counts there (the kernel is
+    # truncated), and without a floor the tension (up to -B for Tait) tears the surface and pulls
+    # it into dynamic walls within 40 steps (measured); with it, 1000 steps stay calm.
+    data = small_tank(dx=0.05, depth=0.5, width=0.5, kernel=kernel, density=density,
+                      eos={"name": eos, "pressure_floor": 0.0}, viscosity=viscosity, boundary=boundary,
+                      integrator=integrator)
     sim = run_steps(simulation(data), 200)
     f = sim.state.fields
     for name in ("x", "v", "rho", "p"):

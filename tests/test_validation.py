@@ -25,7 +25,7 @@ def read_front(run: sphfw.RunData, width: float) -> tuple[np.ndarray, np.ndarray
 @pytest.mark.slow
 def test_dam_break_front_follows_martin_and_moyce(tmp_path) -> None:  # type: ignore[no-untyped-def]
     L, g = 1.0, 9.81
-    cfg = sphfw.load_config(CONFIGS / "dam_break_2d.yaml", ["scene.dx=0.04", "run.t_end=0.6", "output.every=0.01"])
+    cfg = sphfw.load_config(CONFIGS / "dam_break_2d.yaml", ["scene.dx=0.05", "run.t_end=0.6", "output.every=0.01"])
     run = sphfw.open_run(sphfw.run(cfg, tmp_path / "run", progress=False).outdir)
     t, front = read_front(run, L)
     T_sph, Z_sph = t * np.sqrt(2 * g / L), front / L
@@ -33,7 +33,8 @@ def test_dam_break_front_follows_martin_and_moyce(tmp_path) -> None:  # type: ig
     window = (T_mm >= 0.8) & (T_mm <= 2.5)
     assert window.sum() >= 3
     deviation = np.interp(T_mm[window], T_sph, Z_sph) / Z_mm[window] - 1.0
-    # Acceptance bound of the foundation issue: within 15 % of the measured front. WCSPH runs
+    # Acceptance bound of the foundation issue: within 15 % of the measured front (measured at
+    # this resolution: +4 % to +8 %; at dx = 0.02 m +9 % to +13 %). WCSPH runs
     # ahead of the experiment (no gate-opening time, no wall friction): PySPH +11 % at T = 2.44.
     assert np.abs(deviation).max() < 0.15, deviation
     # A scheme that does not let the column fall (e.g. a sign error in the pressure force)

@@ -12,18 +12,21 @@ from pydantic import Field
 
 from sphfw.plugin import EOSPlugin, Parameters, SceneContext, Term
 
-from .tait import reference_sound_speed
+from .tait import pressure_floor, reference_sound_speed
 
 
 @njit(inline="always")
 def pressure_and_sound_speed(i, rho, params):  # type: ignore[no-untyped-def]
-    rho0, c0, background = params
-    return c0 * c0 * (rho[i] - rho0) + background, c0
+    rho0, c0, background, floor = params
+    return max(c0 * c0 * (rho[i] - rho0) + background, floor), c0
 
 
 class LinearParameters(Parameters):
     c0: Optional[float] = Field(None, gt=0, description="sound speed (m/s); default 10 sqrt(2 g H)")
     background_pressure: float = Field(0.0, description="pressure added everywhere (Pa)")
+    pressure_floor: Optional[float] = Field(
+        None, description="lowest pressure (Pa), e.g. 0 to remove tension at a free surface; default none"
+    )
 
 
 class Linear(EOSPlugin):
@@ -40,4 +43,5 @@ class Linear(EOSPlugin):
         return [Term(stage="particle", func=pressure_and_sound_speed, reads=("rho",), writes=("p", "c"))]
 
     def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        return (ctx.rho0, ctx.sound_speed, self.params.background_pressure)  # type: ignore[attr-defined]
+        p = self.params
+        return (ctx.rho0, ctx.sound_speed, p.background_pressure, pressure_floor(p.pressure_floor))  # type: ignore[attr-defined]

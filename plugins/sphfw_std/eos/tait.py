@@ -19,10 +19,10 @@ from sphfw.plugin import EOSPlugin, Parameters, SceneContext, Term
 
 @njit(inline="always")
 def pressure_and_sound_speed(i, rho, params):  # type: ignore[no-untyped-def]
-    rho0, c0, gamma, background = params
+    rho0, c0, gamma, background, floor = params
     ratio = rho[i] / rho0
     b = c0 * c0 * rho0 / gamma
-    return b * (ratio**gamma - 1.0) + background, c0 * ratio ** (0.5 * (gamma - 1.0))
+    return max(b * (ratio**gamma - 1.0) + background, floor), c0 * ratio ** (0.5 * (gamma - 1.0))
 
 
 def reference_sound_speed(c0: Optional[float], factor: float, ctx: SceneContext, key: str) -> float:
@@ -35,10 +35,18 @@ def reference_sound_speed(c0: Optional[float], factor: float, ctx: SceneContext,
     return factor * math.sqrt(2.0 * g * ctx.fluid_height)
 
 
+def pressure_floor(value: Optional[float]) -> float:
+    """The floor as a run-time number: none is minus infinity, so a change never recompiles."""
+    return -math.inf if value is None else value
+
+
 class TaitParameters(Parameters):
     c0: Optional[float] = Field(None, gt=0, description="reference sound speed (m/s); default 10 sqrt(2 g H)")
     gamma: float = Field(7.0, ge=1.0, le=10.0, description="polytropic exponent")
     background_pressure: float = Field(0.0, description="pressure added everywhere (Pa)")
+    pressure_floor: Optional[float] = Field(
+        None, description="lowest pressure (Pa), e.g. 0 to remove tension at a free surface; default none"
+    )
 
 
 class Tait(EOSPlugin):
@@ -58,4 +66,4 @@ class Tait(EOSPlugin):
 
     def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
         p = self.params
-        return (ctx.rho0, ctx.sound_speed, p.gamma, p.background_pressure)  # type: ignore[attr-defined]
+        return (ctx.rho0, ctx.sound_speed, p.gamma, p.background_pressure, pressure_floor(p.pressure_floor))  # type: ignore[attr-defined]
