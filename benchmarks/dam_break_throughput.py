@@ -5,7 +5,7 @@ and all share a fresh compiled-code cache,
 alternating several times so that both see the same machine load; compile time is measured
 apart from stepping (the first process of a scheme compiles, later ones load the cache).
 
-    python benchmarks/dam_break_throughput.py [--steps 400] [--repeats 3] [--config configs/dam_break_2d.yaml]
+    python benchmarks/dam_break_throughput.py [--steps 500] [--warmup 1500] [--repeats 3] [--config ...]
 """
 from __future__ import annotations
 
@@ -25,7 +25,7 @@ from sphfw.simulation import Simulation
 cfg = sphfw.load_config(sys.argv[1], ["run.progress=false"])
 sim = Simulation.from_config(cfg)
 setup = time.perf_counter() - t0
-for _ in range(10):  # warm-up steps: page in the compiled code, settle the thread pool
+for _ in range(int(sys.argv[3])):  # into the developed flow: the collapsing column
     sim.advance()
 steps = int(sys.argv[2])
 t1 = time.perf_counter()
@@ -37,16 +37,17 @@ print(json.dumps({"particles": sim.state.n, "steps": steps, "seconds": elapsed, 
 """
 
 
-def measure(config: str, steps: int, threads: int, cache: str) -> dict:
+def measure(config: str, steps: int, threads: int, cache: str, warmup: int = 0) -> dict:
     env = dict(os.environ, NUMBA_NUM_THREADS=str(threads), SPHFW_CACHE_DIR=cache)
-    proc = subprocess.run([sys.executable, "-c", PROBE, config, str(steps)], capture_output=True, text=True, env=env, check=True)
+    proc = subprocess.run([sys.executable, "-c", PROBE, config, str(steps), str(warmup)], capture_output=True, text=True, env=env, check=True)
     return json.loads(proc.stdout.strip().splitlines()[-1])
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--config", default="configs/dam_break_2d.yaml")
-    parser.add_argument("--steps", type=int, default=400)
+    parser.add_argument("--steps", type=int, default=500, help="timed steps per sample")
+    parser.add_argument("--warmup", type=int, default=1500, help="untimed steps first (t = 0.15 s for the dam break)")
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args()
 
@@ -57,7 +58,7 @@ def main() -> None:
     setups: list[float] = []
     for _ in range(args.repeats):
         for threads in (1, 2):
-            r = measure(args.config, args.steps, threads, cache)
+            r = measure(args.config, args.steps, threads, cache, args.warmup)
             rates[threads].append(r["particles"] * r["steps"] / r["seconds"])
             setups.append(r["setup"])
     n = first["particles"]

@@ -31,7 +31,6 @@ from typing import Any
 import numba
 import numpy as np
 
-from . import vector
 from .plugin import BoundaryPlugin, KernelPlugin, Plugin, Term
 from .registry import FAMILIES
 
@@ -107,10 +106,11 @@ def _neighbour_loop(dim: int, body: list[str], skip_self: bool) -> list[str]:
         "if r2 >= (SUPPORT * hij) ** 2:",
         "    continue",
         "r = np.sqrt(r2)",
-        "hd = hij**DIM",
-        "w = kernel_sigma * kernel_shape(r / hij, DIM) / hd",
-        "dwdr = kernel_sigma * kernel_dshape(r / hij, DIM) / (hd * hij)",
-        "f = dwdr / r if r > 0.0 else 0.0",
+        "inv_h = 1.0 / hij",
+        "q = r * inv_h",
+        f"scale = kernel_sigma * {' * '.join(['inv_h'] * dim)}",
+        "w = scale * kernel_shape(q, DIM)",
+        "f = scale * inv_h * kernel_dshape(q, DIM) / r if r > 0.0 else 0.0",
         f"gradw = {_tuple('f * xij[{d}]', dim)}",
         f"vij = {_tuple('v[i, {d}] - v[j, {d}]', dim)}",
         *body,
@@ -231,9 +231,21 @@ def _force_pass(terms: list[_BoundTerm], dim: int, walls_in_sums: bool, families
     return _signature("force_pass", outputs, families, ["gravity"]) + "\n" + textwrap.indent("\n".join(lines), "    "), targets
 
 
-def _module_source_text(func: Any) -> str:
-    module = sys.modules[getattr(func, "py_func", func).__module__]
-    return inspect.getsource(module)
+def _package_sources(funcs: list[Any]) -> list[str]:
+    """Source of every module of the packages the terms come from, and of sphfw itself.
+
+    Numba's cache checks only the generated file's own time stamp, so anything a term may call
+    (helpers in sibling modules included) must change the cache key when it changes.
+    """
+    packages = {getattr(f, "py_func", f).__module__.split(".")[0] for f in funcs} | {"sphfw"}
+    texts = []
+    for name in sorted(packages):
+        module = sys.modules[name]
+        roots = [Path(p) for p in getattr(module, "__path__", [])] or [Path(inspect.getfile(module))]
+        for root in roots:
+            files = sorted(root.rglob("*.py")) if root.is_dir() else [root]
+            texts += [f"{f.relative_to(root.parent)}\n{f.read_text(encoding='utf-8')}" for f in files]
+    return texts
 
 
 def generate(plugins: dict[str, Plugin], dimension: int) -> SchemeSource:
@@ -272,7 +284,7 @@ SUPPORT = {float(kernel.support)!r}
 '''
     parts = [header, sum_src, _particle_pass(by_stage["particle"], families), force_src]
     source = "\n\n".join(p for p in parts if p) + "\n"
-    deps = sorted({_module_source_text(f) for f in funcs}) + [inspect.getsource(vector)]
+    deps = _package_sources(funcs)
     digest = hashlib.sha256()
     for text in [source, *deps, numba.__version__, np.__version__, sys.version]:
         digest.update(text.encode())

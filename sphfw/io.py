@@ -40,12 +40,13 @@ def write_text(path: Path, text: str) -> None:
 
 
 def write_snapshot(path: Path, fields: dict[str, np.ndarray], time: float, step: int) -> None:
-    """One snapshot: a dataset per field present (x, v, rho, p, m, h, e, id, kind)."""
+    """One snapshot: a dataset per field present (x, v, rho, p, m, h, e, id, kind), in id order."""
+    by_id = np.argsort(fields["id"], kind="stable")
     with atomic_path(path) as tmp:
         with h5py.File(tmp, "w") as fh:
             for name in SNAPSHOT_FIELDS:
                 if name in fields:
-                    fh.create_dataset(name, data=fields[name])
+                    fh.create_dataset(name, data=fields[name][by_id])
             fh.attrs["time"] = time
             fh.attrs["step"] = step
             fh.attrs["dimension"] = fields["x"].shape[1]

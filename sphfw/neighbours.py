@@ -54,10 +54,21 @@ def _sort_by_cell(x, origin, size, shape):
     return coords, start, order
 
 
+@njit(cache=True)
+def _bounds(x):
+    n, dim = x.shape
+    lo = np.full(dim, np.inf)
+    hi = np.full(dim, -np.inf)
+    for i in range(n):
+        for d in range(dim):
+            lo[d] = min(lo[d], x[i, d])
+            hi[d] = max(hi[d], x[i, d])
+    return lo, hi
+
+
 def build_cells(x: np.ndarray, size: float) -> CellList:
     """Cell list of positions ``x`` (N, D) with cells of side ``size``."""
-    lo = x.min(axis=0)
-    hi = x.max(axis=0)
+    lo, hi = _bounds(x)
     if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
         raise InstabilityError("non-finite particle position found while building the cell list")
     shape = np.floor((hi - lo) / size).astype(np.int64) + 1

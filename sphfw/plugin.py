@@ -129,10 +129,10 @@ class KernelPlugin(Plugin):
 
 
 class DensityPlugin(Plugin):
-    """Density formulation. ``evolves_density`` is true when rho is integrated in time."""
+    """Density formulation: a ``sum`` term targeting ``rho``, or a ``force`` term targeting
+    ``drho`` (which makes rho an evolved field)."""
 
     family = "density"
-    evolves_density: ClassVar[bool] = False
 
 
 class EOSPlugin(Plugin):

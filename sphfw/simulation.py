@@ -17,6 +17,9 @@ from .plugin import EOSPlugin, IntegratorPlugin, KernelPlugin, SceneContext, Tim
 
 log = logging.getLogger("sphfw")
 
+SORT_EVERY = 20
+"""Steps between re-sorts of the particle arrays by cell (memory locality of the pair loops)."""
+
 
 def scene_context(cfg: ResolvedConfig) -> SceneContext:
     """Scene numbers plugins derive their run-time parameters from (h, g, H, c0)."""
@@ -195,6 +198,8 @@ class Simulation:
 
     def advance(self, t_stop: float = np.inf) -> float:
         """One step of the integrator, not beyond ``t_stop``; returns the step size taken."""
+        if self.state.step % SORT_EVERY == 0:
+            self.sort_by_cell()
         integrator = self.cfg.plugins["integrator"]
         assert isinstance(integrator, IntegratorPlugin)
         dt = min(self.dt, t_stop - self.state.time)
@@ -204,6 +209,17 @@ class Simulation:
         check_health(self.state)
         self.refresh()
         return dt
+
+    def sort_by_cell(self) -> None:
+        """Store particles in cell order, so that neighbours are near in memory.
+
+        Permutes every field and rate in place; ``id`` keeps each particle's identity and
+        snapshots are written in id order.
+        """
+        order = build_cells(self.state.fields["x"], self.evaluate.cell_size).order
+        for arrays in (self.state.fields, self.state.rates):
+            for array in arrays.values():
+                array[:] = array[order]
 
     def diagnostics(self, wall: float) -> dict[str, Any]:
         return diagnostics_row(self.state, self.dt, self.dt_limit, wall)

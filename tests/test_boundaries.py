@@ -46,4 +46,5 @@ def test_a_falling_particle_layer_does_not_cross_the_floor(boundary: str) -> Non
     f["v"][fluid, 1] = -2.0  # thrown at the floor
     sim.refresh()
     run_steps(sim, 400)
+    fluid = f["kind"] == FLUID  # particles are re-sorted in memory as they move
     assert f["x"][fluid, 1].min() > 0.0, "fluid crossed the wall surface z = 0"

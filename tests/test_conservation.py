@@ -40,6 +40,7 @@ def test_momentum_is_conserved_to_round_off(kernel: str, density: str, eos: str,
     scale = (m * np.abs(f["v"])).sum()
     mass0 = f["m"].sum()
     run_steps(sim, 40)
+    m = f["m"][:, None]  # particles are re-sorted in memory as they move
     p1 = (m * f["v"]).sum(axis=0)
     # Pair forces are antisymmetric bit for bit; only the order of summation differs.
     assert np.all(np.abs(p1 - p0) < 1e-12 * scale), (p0, p1)
@@ -54,6 +55,7 @@ def test_total_mass_is_rho0_times_fluid_volume() -> None:
     fluid = f["kind"] == FLUID
     assert f["m"][fluid].sum() == pytest.approx(1000.0 * 0.6 * 0.4, rel=1e-12)
     run_steps(sim, 20)
+    fluid = f["kind"] == FLUID
     assert f["m"][fluid].sum() == pytest.approx(1000.0 * 0.6 * 0.4, rel=1e-12)
 
 

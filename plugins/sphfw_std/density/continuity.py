@@ -17,7 +17,6 @@ def density_rate(i, j, r, w, xij, vij, gradw, rho, m, params):  # type: ignore[n
 
 class Continuity(DensityPlugin):
     __doc__ = __doc__
-    evolves_density = True
 
     def terms(self) -> list[Term]:
         return [Term(stage="force", func=density_rate, reads=("rho", "m"), target="drho")]

@@ -16,7 +16,6 @@ def density(i, j, r, w, xij, vij, gradw, m, params):  # type: ignore[no-untyped-
 
 class Summation(DensityPlugin):
     __doc__ = __doc__
-    evolves_density = False
 
     def terms(self) -> list[Term]:
         return [Term(stage="sum", func=density, reads=("m",), target="rho")]
