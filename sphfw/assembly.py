@@ -23,7 +23,7 @@ import os
 import sys
 import tempfile
 import textwrap
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
 from typing import Any
@@ -65,7 +65,6 @@ class SchemeSource:
     families_with_terms: list[str]
     sum_targets: list[str]
     force_targets: list[str]
-    dependencies: list[str] = field(default_factory=list)
 
 
 def _collect_terms(plugins: dict[str, Plugin]) -> list[_BoundTerm]:
@@ -288,7 +287,7 @@ SUPPORT = {float(kernel.support)!r}
     digest = hashlib.sha256()
     for text in [source, *deps, numba.__version__, np.__version__, sys.version]:
         digest.update(text.encode())
-    return SchemeSource(source, digest.hexdigest()[:16], families, sum_targets, force_targets, deps)
+    return SchemeSource(source, digest.hexdigest()[:16], families, sum_targets, force_targets)
 
 
 def _write_atomically(path: Path, text: str) -> None:

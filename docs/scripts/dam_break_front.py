@@ -13,7 +13,6 @@ Needs matplotlib (``pip install -e ".[plot]"`` or ``".[dev]"``).
 """
 from __future__ import annotations
 
-import argparse
 import math
 from pathlib import Path
 
@@ -21,8 +20,8 @@ import numpy as np
 import yaml
 
 import sphfw
+from report_run import ROOT, run_or_reuse
 
-ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "tests" / "data"
 MARTIN_MOYCE = DATA / "martin_moyce_1952_a2.25in.csv"
 KOSHIZUKA_OKA = DATA / "koshizuka_oka_1996_experiment.csv"
@@ -65,22 +64,7 @@ def front(run_dir: Path) -> tuple[np.ndarray, np.ndarray]:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--config", type=Path, default=ROOT / "configs" / "dam_break_2d.yaml")
-    parser.add_argument("--run", type=Path, help="existing run folder to read instead of running")
-    parser.add_argument("--out", type=Path, default=ROOT / "runs" / "dam_break_front", help="output folder of a new run")
-    parser.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
-                        help="config override for a new run, as sphfw run --set")
-    parser.add_argument("--figure", type=Path, default=ROOT / "docs" / "figures" / "dam_break_front.png")
-    args = parser.parse_args()
-
-    run_dir = args.run
-    if run_dir is None:
-        cfg = sphfw.load_config(args.config, args.overrides)
-        result = sphfw.run(cfg, args.out, progress=False)
-        print(f"ran {args.config}: {result.steps} steps, {result.particles} particles, "
-              f"{result.step_seconds:.1f} s stepping + {result.compile_seconds:.1f} s set-up; output in {result.outdir}")
-        run_dir = result.outdir
+    run_dir, args = run_or_reuse(__doc__.splitlines()[0], "dam_break_2d.yaml", "dam_break_front")
 
     width, g = scales(run_dir)
     t, x_front = front(run_dir)

@@ -16,7 +16,6 @@ Needs matplotlib (``pip install -e ".[plot]"`` or ``".[dev]"``).
 """
 from __future__ import annotations
 
-import argparse
 import math
 from pathlib import Path
 
@@ -24,8 +23,8 @@ import numpy as np
 import yaml
 
 import sphfw
+from report_run import run_or_reuse
 
-ROOT = Path(__file__).resolve().parents[2]
 FLUID = 0
 LAST = 5  # snapshots averaged over, as the test does
 WALLS = (0.0, 1.0, 0.0)  # wall surfaces x = 0, x = 1, z = 0 of the config's tank
@@ -46,7 +45,7 @@ def band_profile(z: np.ndarray, p: np.ndarray, depth: float, rho0: float, g: flo
     """Per band of 2 dx from z = 0 up to H - 2 dx: (centre z, particles, mean p, mean rho0 g (H - z))."""
     width = 2.0 * dx
     rows = []
-    for k in range(int(round((depth - width) / width))):
+    for k in range(round((depth - width) / width)):
         lo = k * width
         sel = (z >= lo) & (z < lo + width)
         if not sel.any():
@@ -56,22 +55,7 @@ def band_profile(z: np.ndarray, p: np.ndarray, depth: float, rho0: float, g: flo
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--config", type=Path, default=ROOT / "configs" / "hydrostatic_tank_2d.yaml")
-    parser.add_argument("--run", type=Path, help="existing run folder to read instead of running")
-    parser.add_argument("--out", type=Path, default=ROOT / "runs" / "hydrostatic_profile", help="output folder of a new run")
-    parser.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
-                        help="config override for a new run, as sphfw run --set")
-    parser.add_argument("--figure", type=Path, default=ROOT / "docs" / "figures" / "hydrostatic_profile.png")
-    args = parser.parse_args()
-
-    run_dir = args.run
-    if run_dir is None:
-        cfg = sphfw.load_config(args.config, args.overrides)
-        result = sphfw.run(cfg, args.out, progress=False)
-        print(f"ran {args.config}: {result.steps} steps, {result.particles} particles, "
-              f"{result.step_seconds:.1f} s stepping + {result.compile_seconds:.1f} s set-up; output in {result.outdir}")
-        run_dir = result.outdir
+    run_dir, args = run_or_reuse(__doc__.splitlines()[0], "hydrostatic_tank_2d.yaml", "hydrostatic_profile")
 
     depth, rho0, g, dx = scene(run_dir)
     run = sphfw.open_run(run_dir)
