@@ -11,7 +11,10 @@ scene:
       layers: 3
       open: [top]
 physics:
-  kernel: {name: cubic_spline, h_factor: 1.3}
+  # Wendland C2: the cubic spline lets particles pair up here after about 1.5 s (the minimum
+  # pair distance fell to 0.34 dx by t = 4 s, measured); Wendland kernels do not pair
+  # (Dehnen & Aly 2012): 0.89 dx at t = 4 s, kinetic energy decaying.
+  kernel: {name: wendland_c2, h_factor: 1.5}
   density: continuity
   eos: {name: tait, gamma: 7.0}
   viscosity: {name: monaghan_artificial, alpha: 0.1}

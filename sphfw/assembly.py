@@ -208,7 +208,7 @@ def _force_pass(terms: list[_BoundTerm], dim: int, walls_in_sums: bool, families
     reductions = {bt.term.target: bt.term.reduction for bt in scalar}
     outputs = ["dv", *targets, *CORE_REDUCTIONS]
     init = [f"acc_dv{d} = 0.0" for d in range(dim)]
-    init += [f"acc_{t} = {'0.0' if reductions[t] == 'sum' else '-np.inf'}" for t in targets]
+    init += [f"acc_{t} = 0.0" for t in targets]  # a max reduction is over non-negative values
     init += ["acc_nn = 0", "acc_rmin = np.inf"]
     body = _guarded_body(terms, dim, walls_in_sums) + ["acc_nn += 1", "acc_rmin = min(acc_rmin, r)"]
     zero_rates = [*(f"dv[i, {d}] = 0.0" for d in range(dim)), *(f"{t}[i] = 0.0" for t in targets), "nn[i] = 0", "rmin[i] = np.inf"]

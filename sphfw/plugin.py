@@ -13,7 +13,7 @@ parameters:
   ``f(i, j, r, w, xij, vij, gradw, *reads, params)`` where ``xij = x_i - x_j``,
   ``vij = v_i - v_j`` and ``gradw = grad_i W_ij`` are tuples of length D, ``w = W_ij``.
   A scalar target (``rho``, ``drho``, ``vsig``) receives a float, summed or max-reduced
-  over neighbours; the vector target ``dv`` receives ``(a, b, c)`` meaning
+  over neighbours (a max reduction is for non-negative values: 0 without neighbours); the vector target ``dv`` receives ``(a, b, c)`` meaning
   ``dv_i += a gradw + b xij + c vij``, the form every pair force of the catalogue so far has.
 * ``stage="particle"``: ``f(i, *reads, params)`` returns one float per name in ``writes``.
 

@@ -180,12 +180,14 @@ class Simulation:
     ctx: SceneContext
     dt: float = 0.0
     dt_limit: str = ""
+    dt_first: float = 0.0
 
     @classmethod
     def from_config(cls, cfg: ResolvedConfig) -> "Simulation":
         state, evaluate, ctx = prepare(cfg)
         sim = cls(cfg, state, evaluate, ctx)
         sim.refresh()
+        sim.dt_first = sim.dt
         return sim
 
     def refresh(self) -> None:
@@ -208,7 +210,21 @@ class Simulation:
         self.state.step += 1
         check_health(self.state)
         self.refresh()
+        self._check_time_step()
         return dt
+
+    def _check_time_step(self) -> None:
+        """A collapsing time step means the run has gone unstable: stop instead of crawling."""
+        floor = self.cfg.run.min_dt_fraction * self.dt_first
+        if not self.dt >= floor:  # also catches NaN
+            s = self.state
+            worst = int(np.argmax(np.sqrt((s.rates["dv"] ** 2).sum(axis=1))))
+            raise InstabilityError(
+                f"check 'time step' failed at step {s.step}, t = {s.time:.6g} s: dt = {self.dt:.3g} s "
+                f"({self.dt_limit} condition) fell below {self.cfg.run.min_dt_fraction:g} of the first dt "
+                f"{self.dt_first:.3g} s; largest acceleration on particle id {int(s.fields['id'][worst])} "
+                f"at {np.round(s.fields['x'][worst], 4).tolist()}"
+            )
 
     def sort_by_cell(self) -> None:
         """Store particles in cell order, so that neighbours are near in memory.

@@ -6,7 +6,9 @@ import sys
 
 import pytest
 from click.testing import CliRunner
-from conftest import small_tank
+from conftest import CONFIGS, small_tank
+
+import sphfw
 
 from sphfw.cli import main
 
@@ -104,3 +106,17 @@ def test_real_process_exit_code_and_no_traceback(write_config) -> None:  # type:
 def test_usage_error_exits_2() -> None:
     assert invoke("run").exit_code == 2
     assert invoke("no-such-command").exit_code == 2
+
+
+def test_unstable_run_exits_3_and_keeps_what_it_wrote(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    # Courant number 1 without viscosity: the dam break blows up within a tenth of a second.
+    out = tmp_path / "out"
+    result = invoke("run", str(CONFIGS / "dam_break_2d.yaml"), "-o", str(out), "--no-progress",
+                    "--set", "scene.dx=0.05", "--set", "physics.timestep.cfl=1.0",
+                    "--set", "physics.viscosity=none", "--set", "physics.eos.c0=200")
+    assert result.exit_code == 3, result.output
+    assert "check '" in result.output and "failed at step" in result.output
+    assert (out / "failure_state.h5").exists()
+    run = sphfw.open_run(out)
+    assert run.diagnostics.sizes["time"] >= 2  # the snapshots before the failure are kept
+    assert run.snapshot(-1)["x"].shape[1] == 2
