@@ -205,7 +205,6 @@ def _particle_pass(terms: list[_BoundTerm], families: list[str]) -> str:
 def _force_pass(terms: list[_BoundTerm], dim: int, walls_in_sums: bool, families: list[str]) -> tuple[str, list[str]]:
     scalar = [bt for bt in terms if bt.term.target != "dv"]
     targets = sorted({bt.term.target for bt in scalar})
-    reductions = {bt.term.target: bt.term.reduction for bt in scalar}
     outputs = ["dv", *targets, *CORE_REDUCTIONS]
     init = [f"acc_dv{d} = 0.0" for d in range(dim)]
     init += [f"acc_{t} = 0.0" for t in targets]  # a max reduction is over non-negative values
