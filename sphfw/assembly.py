@@ -21,7 +21,6 @@ import importlib.util
 import inspect
 import os
 import sys
-import tempfile
 import textwrap
 from dataclasses import dataclass
 from pathlib import Path
@@ -31,11 +30,12 @@ from typing import Any
 import numba
 import numpy as np
 
-from .plugin import BoundaryPlugin, KernelPlugin, Plugin, Term
+from .io import write_text
+from .plugin import PARTICLE_FIELDS, BoundaryPlugin, KernelPlugin, Plugin, Term
 from .registry import FAMILIES
 
 SCRATCH_PREFIX = "new_"
-PASS_FIELDS = ("x", "v", "rho", "p", "c", "m", "h", "kind")
+PASS_FIELDS = PARTICLE_FIELDS
 CELL_ARGS = ("coords", "start", "order", "shape")
 CORE_REDUCTIONS = ("nn", "rmin")
 
@@ -65,6 +65,8 @@ class SchemeSource:
     families_with_terms: list[str]
     sum_targets: list[str]
     force_targets: list[str]
+    rates: dict[str, str]
+    """Evolved field (besides x and v) -> the force-pass target holding its rate."""
 
 
 def _collect_terms(plugins: dict[str, Plugin]) -> list[_BoundTerm]:
@@ -122,10 +124,9 @@ def _term_call(bt: _BoundTerm) -> str:
     return f"{bt.alias}(i, j, r, w, xij, vij, gradw{reads}, params_{bt.family})"
 
 
-def _pair_block(terms: list[_BoundTerm], dim: int) -> list[str]:
+def _pair_block(terms: list[_BoundTerm], dim: int, i_may_be_wall: bool) -> list[str]:
     """Accumulate the pair terms of one kind of pair (interior or fluid-wall)."""
     lines = []
-    momentum = [bt for bt in terms if bt.term.target == "dv"]
     for bt in terms:
         if bt.term.target == "dv":
             continue
@@ -134,31 +135,28 @@ def _pair_block(terms: list[_BoundTerm], dim: int) -> list[str]:
             lines.append(f"{acc} = max({acc}, {_term_call(bt)})")
         else:
             lines.append(f"{acc} += {_term_call(bt)}")
-    if momentum:
-        lines.append("if i_moves:")
-        for k, bt in enumerate(momentum):
-            lines.append(f"    pair_a{k}, pair_b{k}, pair_c{k} = {_term_call(bt)}")
-        for coef, vec in (("a", "gradw"), ("b", "xij"), ("c", "vij")):
-            total = " + ".join(f"pair_{coef}{k}" for k in range(len(momentum)))
-            lines.append(f"    {coef}_sum = {total}")
-        for d in range(dim):
-            lines.append(f"    acc_dv{d} += a_sum * gradw[{d}] + b_sum * xij[{d}] + c_sum * vij[{d}]")
-    return lines
+    momentum = [bt for bt in terms if bt.term.target == "dv"]
+    if not momentum:
+        return lines
+    acceleration = [f"pair_a{k}, pair_b{k}, pair_c{k} = {_term_call(bt)}" for k, bt in enumerate(momentum)]
+    for coef in "abc":
+        acceleration.append(f"{coef}_sum = " + " + ".join(f"pair_{coef}{k}" for k in range(len(momentum))))
+    acceleration += [f"acc_dv{d} += a_sum * gradw[{d}] + b_sum * xij[{d}] + c_sum * vij[{d}]" for d in range(dim)]
+    if i_may_be_wall:  # walls do not move: skip their acceleration
+        return lines + ["if i_moves:"] + ["    " + line for line in acceleration]
+    return lines + acceleration
 
 
 def _guarded_body(terms: list[_BoundTerm], dim: int, walls_in_sums: bool) -> list[str]:
-    interior = [bt for bt in terms if bt.term.pairs == "interior"]
-    fluid_wall = [bt for bt in terms if bt.term.pairs == "fluid_wall"]
+    """The pair terms, each under the guard of the pairs it applies to."""
+    inner = _pair_block([bt for bt in terms if bt.term.pairs == "interior"], dim, i_may_be_wall=walls_in_sums)
+    wall = _pair_block([bt for bt in terms if bt.term.pairs == "fluid_wall"], dim, i_may_be_wall=False)
     lines: list[str] = []
-    inner = _pair_block(interior, dim)
     if inner:
-        if walls_in_sums:
-            lines += inner
-        else:
-            lines += ["if kind[j] == FLUID:"] + ["    " + line for line in inner]
-    wall = _pair_block(fluid_wall, dim)
+        lines += inner if walls_in_sums else ["if kind[j] == FLUID:"] + ["    " + line for line in inner]
     if wall:
-        lines += ["if kind[j] != FLUID and kind[i] == FLUID:"] + ["    " + line for line in wall]
+        guard = "kind[j] != FLUID and i_moves" if walls_in_sums else "kind[j] != FLUID"
+        lines += [f"if {guard}:"] + ["    " + line for line in wall]
     return lines
 
 
@@ -182,7 +180,6 @@ def _sum_pass(terms: list[_BoundTerm], dim: int, walls_in_sums: bool, families: 
         "n = x.shape[0]",
         "for i in prange(n):",
         *_skip_walls(walls_in_sums, [f"{SCRATCH_PREFIX}{t}[i] = {t}[i]" for t in targets]),
-        "    i_moves = kind[i] == FLUID",
         *(f"    acc_{t} = 0.0" for t in targets),
         *("    " + line for line in _neighbour_loop(dim, _guarded_body(terms, dim, walls_in_sums), skip_self=False)),
         *(f"    {SCRATCH_PREFIX}{t}[i] = acc_{t}" for t in targets),
@@ -286,20 +283,13 @@ SUPPORT = {float(kernel.support)!r}
     digest = hashlib.sha256()
     for text in [source, *deps, numba.__version__, np.__version__, sys.version]:
         digest.update(text.encode())
-    return SchemeSource(source, digest.hexdigest()[:16], families, sum_targets, force_targets)
-
-
-def _write_atomically(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
-    with os.fdopen(fd, "w", encoding="utf-8") as fh:
-        fh.write(text)
-    os.replace(tmp, path)
+    rates = {bt.term.rate_of: bt.term.target for bt in by_stage["force"] if bt.term.rate_of}
+    return SchemeSource(source, digest.hexdigest()[:16], families, sum_targets, force_targets, rates)
 
 
 @dataclass
 class CompiledScheme:
-    """The loaded module of compiled passes and the plugin run-time parameters."""
+    """The loaded module of compiled passes, its file and the source it was generated from."""
 
     module: ModuleType
     path: Path
@@ -318,7 +308,7 @@ def load_scheme(plugins: dict[str, Plugin], dimension: int) -> CompiledScheme:
     if name in sys.modules:
         return CompiledScheme(sys.modules[name], path, source)
     if not path.exists() or path.read_text(encoding="utf-8") != source.source:
-        _write_atomically(path, source.source)
+        write_text(path, source.source)
     spec = importlib.util.spec_from_file_location(name, path)
     assert spec is not None and spec.loader is not None
     module = importlib.util.module_from_spec(spec)

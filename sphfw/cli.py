@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import functools
 import json
+import os
 import sys
 from pathlib import Path
 from typing import Any, Callable
@@ -29,6 +30,12 @@ def _reported(func: Callable[..., Any]) -> Callable[..., Any]:
         except KeyboardInterrupt:
             click.echo("sphfw: interrupted; finished snapshots are kept", err=True)
             sys.exit(130)
+        except Exception as exc:  # a bug, not bad input: one line here, the traceback in run.log
+            if os.environ.get("SPHFW_TRACEBACK"):
+                raise
+            click.echo(f"sphfw: internal error: {type(exc).__name__}: {exc} "
+                       "(the run's run.log has the traceback; SPHFW_TRACEBACK=1 prints it)", err=True)
+            sys.exit(1)
 
     return wrapper
 

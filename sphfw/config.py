@@ -67,7 +67,9 @@ class Scene(Strict):
     fluid: list[FluidBlock] = Field(min_length=1, description="fluid regions")
     walls: list[Tank] = Field(default_factory=list, description="wall regions")
     hydrostatic_start: bool = Field(
-        True, description="start at the hydrostatic pressure rho0 |g| depth below the highest fluid surface"
+        True,
+        description="start at the hydrostatic pressure rho0 |g| depth below the highest fluid surface "
+        "(with summation density the first kernel sum then sets the density)",
     )
 
 
@@ -267,7 +269,11 @@ def resolve(data: dict[str, Any], source: str = "<config>") -> ResolvedConfig:
         "run": top.run.model_dump(mode="json"),
         "output": top.output.model_dump(mode="json"),
     }
-    return ResolvedConfig(resolved, top.scene, top.run, top.output, plugins, source)
+    cfg = ResolvedConfig(resolved, top.scene, top.run, top.output, plugins, source)
+    from .simulation import check_scene  # the scene builder depends on this module
+
+    check_scene(cfg)
+    return cfg
 
 
 def load_config(path: str | Path, overrides: list[str] | None = None) -> ResolvedConfig:

@@ -20,6 +20,12 @@ from .particles import KIND_NAMES
 SNAPSHOT_FIELDS = ("x", "v", "rho", "p", "m", "h", "e", "id", "kind")
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 @contextmanager
 def atomic_path(path: Path) -> Iterator[Path]:
     """A temporary path beside ``path`` that is renamed to it when the block succeeds."""
@@ -28,6 +34,7 @@ def atomic_path(path: Path) -> Iterator[Path]:
     os.close(fd)
     try:
         yield Path(tmp)
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; results are for others to read too
         os.replace(tmp, path)
     finally:
         if os.path.exists(tmp):

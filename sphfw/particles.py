@@ -15,15 +15,21 @@ class State:
     """Everything that evolves: particle fields, their rates, time and step.
 
     ``fields`` holds x (N, D), v (N, D), rho, p, c, m, h, kind and id; ``rates`` holds dv
-    and the rate of every other evolved field (e.g. drho), plus per-particle reductions of
+    and the rate of every other evolved field (e.g. drho for rho), plus per-particle reductions of
     the last force pass (``nn`` neighbour count, ``rmin`` closest neighbour, ``vsig``).
     """
 
     fields: dict[str, np.ndarray]
     rates: dict[str, np.ndarray] = field(default_factory=dict)
-    evolved: tuple[str, ...] = ("x", "v")
+    rate_names: dict[str, str] = field(default_factory=dict)
+    """Evolved field besides x and v -> name of its rate in ``rates`` (from the plugins' terms)."""
     time: float = 0.0
     step: int = 0
+
+    @property
+    def evolved(self) -> tuple[str, ...]:
+        """The fields the integrator advances: x, v and every field a plugin gives a rate."""
+        return ("x", "v", *self.rate_names)
 
     @property
     def n(self) -> int:
@@ -34,8 +40,10 @@ class State:
         return int(self.fields["x"].shape[1])
 
     def rate_of(self, name: str) -> np.ndarray:
-        """Time derivative of an evolved field: v for x, rates['d<name>'] otherwise."""
-        return self.fields["v"] if name == "x" else self.rates["d" + name]
+        """Time derivative of an evolved field: v for x, dv for v, the declared rate otherwise."""
+        if name == "x":
+            return self.fields["v"]
+        return self.rates["dv" if name == "v" else self.rate_names[name]]
 
     def copy_evolved(self) -> dict[str, np.ndarray]:
         return {name: self.fields[name].copy() for name in self.evolved}

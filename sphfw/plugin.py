@@ -61,6 +61,9 @@ class Term:
     writes: tuple[str, ...] = ()
     pairs: Pairs = "interior"
     reduction: Reduction = "sum"
+    rate_of: str = ""
+    """For a force-stage scalar target: the particle field it is the time derivative of, which
+    makes that field evolved (integrated by the integrator)."""
 
     def __post_init__(self) -> None:
         unknown = [f for f in self.reads if f not in PARTICLE_FIELDS]
@@ -70,6 +73,10 @@ class Term:
             raise ValueError(f"particle term {self.func} must declare what it writes")
         if self.stage != "particle" and not self.target:
             raise ValueError(f"pair term {self.func} must declare its target")
+        if self.stage == "sum" and (self.target not in PARTICLE_FIELDS or self.target == "kind"):
+            raise ValueError(f"sum term {self.func} must target a scalar particle field, not {self.target!r}")
+        if self.rate_of and (self.stage != "force" or self.rate_of not in PARTICLE_FIELDS or self.target == "dv"):
+            raise ValueError(f"term {self.func}: rate_of needs a scalar force-stage target and a particle field")
 
     @property
     def python_function(self) -> Callable[..., Any]:
@@ -129,8 +136,8 @@ class KernelPlugin(Plugin):
 
 
 class DensityPlugin(Plugin):
-    """Density formulation: a ``sum`` term targeting ``rho``, or a ``force`` term targeting
-    ``drho`` (which makes rho an evolved field)."""
+    """Density formulation: a ``sum`` term targeting ``rho``, or a ``force`` term with
+    ``rate_of="rho"`` (which makes rho an evolved field)."""
 
     family = "density"
 

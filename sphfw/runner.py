@@ -13,8 +13,9 @@ from tqdm import tqdm
 
 from . import __version__
 from .config import ResolvedConfig
-from .errors import InstabilityError
+from .errors import ConfigError, InstabilityError
 from .io import write_diagnostics, write_snapshot, write_text, write_xdmf
+from .particles import FLUID
 from .simulation import Simulation
 
 log = logging.getLogger("sphfw")
@@ -39,16 +40,29 @@ def default_outdir(cfg: ResolvedConfig) -> Path:
     return Path(cfg.output.dir) if cfg.output.dir else Path("runs") / Path(cfg.source).stem
 
 
+RUN_MARKERS = ("config.yaml", "diagnostics.nc")
+"""Files that show a folder holds an earlier sphfw run."""
+
+
 def prepare_outdir(outdir: Path) -> Path | None:
-    """Create ``outdir``; an earlier run there is moved aside, never overwritten."""
+    """Create ``outdir``; an earlier run there is moved aside, never overwritten.
+
+    A non-empty folder that is not a sphfw run is refused, never moved: ``-o ~`` must not
+    touch a home directory.
+    """
     kept = None
-    if outdir.exists() and any(outdir.iterdir()):
-        k = 1
-        while (outdir.parent / f"{outdir.name}.previous-{k}").exists():
-            k += 1
-        kept = outdir.parent / f"{outdir.name}.previous-{k}"
-        os.replace(outdir, kept)
-    (outdir / "snapshots").mkdir(parents=True, exist_ok=True)
+    try:
+        if outdir.exists() and any(outdir.iterdir()):
+            if not any((outdir / marker).exists() for marker in RUN_MARKERS):
+                raise ConfigError(f"output folder {outdir} is not empty and holds no sphfw run; choose another -o")
+            k = 1
+            while (outdir.parent / f"{outdir.name}.previous-{k}").exists():
+                k += 1
+            kept = outdir.parent / f"{outdir.name}.previous-{k}"
+            os.replace(outdir, kept)
+        (outdir / "snapshots").mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise ConfigError(f"cannot use output folder {outdir}: {exc.strerror or exc}") from None
     return kept
 
 
@@ -84,6 +98,9 @@ class _Output:
 def run(cfg: ResolvedConfig, outdir: Path | None = None, progress: bool | None = None) -> RunResult:
     """Run a resolved config to its end time, writing the run folder of the public contract."""
     outdir = Path(outdir) if outdir is not None else default_outdir(cfg)
+    t0 = wallclock.perf_counter()
+    sim = Simulation.from_config(cfg)  # before touching the folder: a failure here loses nothing
+    compile_seconds = wallclock.perf_counter() - t0
     kept = prepare_outdir(outdir)
     handler = _attach_log(outdir)
     try:
@@ -91,21 +108,23 @@ def run(cfg: ResolvedConfig, outdir: Path | None = None, progress: bool | None =
             log.info("the earlier run in %s was kept as %s", outdir, kept)
             print(f"sphfw: the earlier run in {outdir} was kept as {kept}", file=sys.stderr)
         write_text(outdir / "config.yaml", cfg.to_yaml())
-        return _run(cfg, outdir, cfg.run.progress if progress is None else progress)
+        return _run(sim, outdir, cfg.run.progress if progress is None else progress, compile_seconds)
+    except Exception:
+        log.exception("run failed")
+        raise
     finally:
         log.removeHandler(handler)
         handler.close()
 
 
-def _run(cfg: ResolvedConfig, outdir: Path, show_progress: bool) -> RunResult:
-    t0 = wallclock.perf_counter()
-    sim = Simulation.from_config(cfg)
-    state, ctx = sim.state, sim.ctx
-    compile_seconds = wallclock.perf_counter() - t0
+def _run(sim: Simulation, outdir: Path, show_progress: bool, compile_seconds: float) -> RunResult:
+    cfg, state, ctx = sim.cfg, sim.state, sim.ctx
     log.info("sphfw %s: %d particles (%d fluid), dimension %d, h = %.4g m, c0 = %.4g m/s",
-             __version__, state.n, int((state.fields["kind"] == 0).sum()), ctx.dimension, ctx.h, ctx.sound_speed)
+             __version__, state.n, int((state.fields["kind"] == FLUID).sum()), ctx.dimension, ctx.h, ctx.sound_speed)
     log.info("compiled passes: %s", sim.evaluate.scheme.path)
     log.info("set-up and compilation took %.2f s", compile_seconds)
+    for family, params in zip(sim.evaluate.scheme.source.families_with_terms, sim.evaluate.params):
+        log.info("run-time parameters of %s (%s): %s", family, type(cfg.plugins[family]).__name__, params)
     output = _Output(outdir, {"sphfw_version": __version__, "config": cfg.to_yaml(), "compile_seconds": compile_seconds})
     output.snapshot(state, sim.diagnostics(0.0))
     t_end, every = cfg.run.t_end, cfg.output.every
@@ -126,7 +145,6 @@ def _run(cfg: ResolvedConfig, outdir: Path, show_progress: bool) -> RunResult:
         bar.update(state.time - bar.n)
     except InstabilityError:
         write_snapshot(outdir / "failure_state.h5", state.fields, state.time, state.step)
-        log.exception("run stopped: numerically unstable")
         raise
     finally:
         bar.close()

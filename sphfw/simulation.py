@@ -48,12 +48,46 @@ def build_particles(cfg: ResolvedConfig, ctx: SceneContext) -> dict[str, np.ndar
     )
     if len(fluid) == 0:
         raise ConfigError(f"{cfg.source}: scene.fluid: the fluid boxes hold no particle at dx = {scene.dx}")
+    _check_fluid_placement(cfg, fluid)
     mass = geometry.particle_mass(scene.rho0, scene.dx, dim)
     fields = make_particles(fluid, walls, mass, scene.rho0, ctx.h)
     g = float(np.linalg.norm(ctx.gravity))
     if scene.hydrostatic_start and g > 0:
         fields["rho"][:] = hydrostatic_density(cfg, ctx, fields["x"])
     return fields
+
+
+def _inside(points: np.ndarray, lower: list[float], upper: list[float]) -> np.ndarray:
+    return np.all((points > np.asarray(lower)) & (points < np.asarray(upper)), axis=1)
+
+
+def _check_fluid_placement(cfg: ResolvedConfig, fluid: np.ndarray) -> None:
+    """Fluid boxes must not overlap (particles would coincide) nor reach outside the walls."""
+    blocks = cfg.scene.fluid
+    for a in range(len(blocks)):
+        for b in range(a + 1, len(blocks)):
+            lo = np.maximum(blocks[a].box.lower, blocks[b].box.lower)
+            hi = np.minimum(blocks[a].box.upper, blocks[b].box.upper)
+            if np.all(hi > lo):
+                raise ConfigError(f"{cfg.source}: scene.fluid.{a} and scene.fluid.{b} overlap")
+    if cfg.scene.walls:
+        enclosed = np.zeros(len(fluid), dtype=bool)
+        for tank in cfg.scene.walls:
+            enclosed |= _inside(fluid, tank.inner.lower, tank.inner.upper)
+        if not enclosed.all():
+            raise ConfigError(
+                f"{cfg.source}: scene.fluid: {int((~enclosed).sum())} fluid particles lie outside every "
+                f"wall's inner box (first at {np.round(fluid[~enclosed][0], 4).tolist()})"
+            )
+
+
+def check_scene(cfg: ResolvedConfig) -> None:
+    """Everything about a config that needs the scene built: run by validation, before any output."""
+    try:
+        build_particles(cfg, scene_context(cfg))
+    except ConfigError as exc:
+        message = str(exc)
+        raise ConfigError(message if message.startswith(cfg.source) else f"{cfg.source}: {message}") from None
 
 
 def hydrostatic_density(cfg: ResolvedConfig, ctx: SceneContext, x: np.ndarray) -> np.ndarray:
@@ -82,7 +116,6 @@ class Evaluator:
     params: list[tuple[float, ...]]
     gravity: tuple[float, ...]
     scratch: dict[str, np.ndarray] = field(default_factory=dict)
-    evaluations: int = 0
 
     def __call__(self, state: State) -> None:
         f = state.fields
@@ -99,7 +132,6 @@ class Evaluator:
         module.particle_pass(*common)
         r = state.rates
         module.force_pass(*common, self.gravity, r["dv"], *(r[t] for t in self.scheme.source.force_targets), r["nn"], r["rmin"])
-        self.evaluations += 1
 
 
 def prepare(cfg: ResolvedConfig) -> tuple[State, Evaluator, SceneContext]:
@@ -122,8 +154,7 @@ def prepare(cfg: ResolvedConfig) -> tuple[State, Evaluator, SceneContext]:
     )
     rates: dict[str, np.ndarray] = {"dv": np.zeros((n, dim)), "nn": np.zeros(n, dtype=np.int64), "rmin": np.zeros(n)}
     rates.update({t: np.zeros(n) for t in scheme.source.force_targets})
-    evolved = ("x", "v") + tuple(t[1:] for t in scheme.source.force_targets if t.startswith("d") and t[1:] in fields)
-    return State(fields, rates, evolved), evaluator, ctx
+    return State(fields, rates, dict(scheme.source.rates)), evaluator, ctx
 
 
 def check_health(state: State) -> None:
@@ -139,14 +170,20 @@ def check_health(state: State) -> None:
             )
 
 
-def diagnostics_row(state: State, dt: float, limit: str, wall: float) -> dict[str, Any]:
-    """Conserved and monitored quantities of the fluid at the current time."""
+def diagnostics_row(state: State, gravity: tuple[float, ...], dt: float, limit: str, wall: float) -> dict[str, Any]:
+    """Conserved and monitored quantities of the fluid at the current time.
+
+    The mechanical energy is kinetic plus gravitational (-m g . x); the elastic energy of the
+    weakly compressible fluid is not included.
+    """
     f = state.fields
     fluid = f["kind"] == FLUID
     m = f["m"][fluid]
     v = f["v"][fluid]
     speed = np.sqrt((v * v).sum(axis=1))
     nn = state.rates["nn"][fluid]
+    kinetic = float(0.5 * (m * speed**2).sum())
+    potential = float(-(m * (f["x"][fluid] @ np.asarray(gravity))).sum())
     return {
         "time": state.time,
         "step": state.step,
@@ -154,7 +191,9 @@ def diagnostics_row(state: State, dt: float, limit: str, wall: float) -> dict[st
         "dt_limit": limit,
         "mass": float(m.sum()),
         "momentum": (m[:, None] * v).sum(axis=0),
-        "kinetic_energy": float(0.5 * (m * speed**2).sum()),
+        "kinetic_energy": kinetic,
+        "potential_energy": potential,
+        "mechanical_energy": kinetic + potential,
         "max_speed": float(speed.max(initial=0.0)),
         "max_density": float((f["rho"][fluid]).max(initial=0.0)),
         "min_density": float((f["rho"][fluid]).min(initial=np.inf)),
@@ -205,7 +244,12 @@ class Simulation:
         integrator = self.cfg.plugins["integrator"]
         assert isinstance(integrator, IntegratorPlugin)
         dt = min(self.dt, t_stop - self.state.time)
-        integrator.step(self.state, dt, self.evaluate)
+        try:
+            integrator.step(self.state, dt, self.evaluate)
+        except InstabilityError as exc:  # raised inside an evaluation, e.g. by the neighbour search
+            check_health(self.state)
+            raise InstabilityError(f"check 'neighbour search' failed at step {self.state.step + 1}, "
+                                   f"t = {self.state.time + dt:.6g} s: {exc}") from None
         self.state.time += dt
         self.state.step += 1
         check_health(self.state)
@@ -238,4 +282,4 @@ class Simulation:
                 array[:] = array[order]
 
     def diagnostics(self, wall: float) -> dict[str, Any]:
-        return diagnostics_row(self.state, self.dt, self.dt_limit, wall)
+        return diagnostics_row(self.state, self.ctx.gravity, self.dt, self.dt_limit, wall)

@@ -12,7 +12,7 @@ import sphfw
 from sphfw.particles import FLUID
 
 
-def read_front(run: sphfw.RunData, width: float) -> tuple[np.ndarray, np.ndarray]:
+def read_front(run: sphfw.RunData) -> tuple[np.ndarray, np.ndarray]:
     times, fronts = [], []
     for path in run.snapshot_files:
         snap = sphfw.io.read_snapshot(path)
@@ -27,7 +27,7 @@ def test_dam_break_front_follows_martin_and_moyce(tmp_path) -> None:  # type: ig
     L, g = 1.0, 9.81
     cfg = sphfw.load_config(CONFIGS / "dam_break_2d.yaml", ["scene.dx=0.05", "run.t_end=0.6", "output.every=0.01"])
     run = sphfw.open_run(sphfw.run(cfg, tmp_path / "run", progress=False).outdir)
-    t, front = read_front(run, L)
+    t, front = read_front(run)
     T_sph, Z_sph = t * np.sqrt(2 * g / L), front / L
     T_mm, Z_mm = np.loadtxt(DATA / "martin_moyce_1952_a2.25in.csv", delimiter=",", skiprows=3, unpack=True)
     window = (T_mm >= 0.8) & (T_mm <= 2.5)

@@ -23,7 +23,7 @@ from sphfw.plugin import BoundaryPlugin, Parameters, SceneContext, Term
 @njit(inline="always")
 def acceleration(i, j, r, w, xij, vij, gradw, params):  # type: ignore[no-untyped-def]
     strength, r0, n1, n2 = params
-    if r >= r0:
+    if r >= r0 or r == 0.0:  # coincident particles have no direction to push along
         return 0.0, 0.0, 0.0
     ratio = r0 / r
     return 0.0, strength * (ratio**n1 - ratio**n2) / (r * r), 0.0

@@ -19,4 +19,4 @@ class Continuity(DensityPlugin):
     __doc__ = __doc__
 
     def terms(self) -> list[Term]:
-        return [Term(stage="force", func=density_rate, reads=("rho", "m"), target="drho")]
+        return [Term(stage="force", func=density_rate, reads=("rho", "m"), target="drho", rate_of="rho")]

@@ -13,6 +13,7 @@ import numpy as np
 from numba import njit
 from pydantic import Field
 
+from sphfw.particles import FLUID
 from sphfw.plugin import Parameters, SceneContext, Term, TimestepPlugin
 from sphfw.vector import dot
 
@@ -37,7 +38,7 @@ class CFL(TimestepPlugin):
 
     def time_step(self, state: Any, ctx: SceneContext, kinematic_viscosity: float) -> tuple[float, str]:
         f = state.fields
-        fluid = f["kind"] == 0
+        fluid = f["kind"] == FLUID
         h = f["h"][fluid]
         acoustic = float(np.min(h / (f["c"][fluid] + state.rates["vsig"][fluid]), initial=np.inf))
         accel = np.sqrt((state.rates["dv"][fluid] ** 2).sum(axis=1))
