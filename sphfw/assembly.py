@@ -36,7 +36,7 @@ from .registry import FAMILIES
 
 SCRATCH_PREFIX = "new_"
 PASS_FIELDS = PARTICLE_FIELDS
-CELL_ARGS = ("coords", "start", "order", "shape")
+NEIGHBOUR_ARGS = ("nbr_start", "nbr_index")
 CORE_REDUCTIONS = ("nn", "rmin")
 
 
@@ -86,20 +86,11 @@ def _tuple(expr: str, dim: int) -> str:
 
 
 def _neighbour_loop(dim: int, body: list[str], skip_self: bool) -> list[str]:
-    """Lines walking the 3^D cells around particle i and computing the pair quantities."""
-    lines = []
-    indent = ""
-    for d in range(dim):
-        lines.append(f"{indent}for cell{d} in range(max(coords[i, {d}] - 1, 0), min(coords[i, {d}] + 2, shape[{d}])):")
-        indent += "    "
-    cell = "cell0"
-    for d in range(1, dim):
-        cell = f"({cell}) * shape[{d}] + cell{d}" if d > 1 else f"{cell} * shape[{d}] + cell{d}"
-    lines.append(f"{indent}cell = {cell}")
-    lines.append(f"{indent}for k in range(start[cell], start[cell + 1]):")
-    indent += "    "
+    """Lines walking particle i's Verlet list and computing the pair quantities."""
+    lines = ["for k in range(nbr_start[i], nbr_start[i + 1]):"]
+    indent = "    "
     pair = [
-        "j = order[k]",
+        "j = nbr_index[k]",
         *(["if j == i:", "    continue"] if skip_self else []),
         f"xij = {_tuple('x[i, {d}] - x[j, {d}]', dim)}",
         "r2 = " + " + ".join(f"xij[{d}] * xij[{d}]" for d in range(dim)),
@@ -161,7 +152,7 @@ def _guarded_body(terms: list[_BoundTerm], dim: int, walls_in_sums: bool) -> lis
 
 
 def _signature(name: str, outputs: list[str], families: list[str], extra: list[str]) -> str:
-    args = [*PASS_FIELDS, *CELL_ARGS, "kernel_sigma", *(f"params_{f}" for f in families), *extra, *outputs]
+    args = [*PASS_FIELDS, *NEIGHBOUR_ARGS, "kernel_sigma", *(f"params_{f}" for f in families), *extra, *outputs]
     wrapped = textwrap.fill(", ".join(args), width=88, subsequent_indent="    ")
     return f"@njit(parallel=True, cache=True)\ndef {name}(\n    {wrapped}\n):"
 

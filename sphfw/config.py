@@ -77,6 +77,9 @@ class RunSettings(Strict):
     t_end: float = Field(gt=0, description="simulated end time (s)")
     max_steps: Optional[int] = Field(None, ge=1, description="stop after this many steps")
     progress: bool = Field(True, description="show a progress bar on stderr")
+    neighbour_skin: float = Field(
+        0.1, gt=0, le=1, description="Verlet-list skin as a fraction of the kernel support radius"
+    )
     min_dt_fraction: float = Field(
         1e-3, gt=0, lt=1, description="stop as unstable when dt falls below this fraction of the first dt"
     )

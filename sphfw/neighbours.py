@@ -1,15 +1,17 @@
-"""Neighbour search: cell lists with cells of the kernel support, particles sorted by cell.
+"""Neighbour search: cell lists with cells of the search radius, then Verlet lists.
 
-The compiled passes walk the 3^D cells around a particle's own cell (see
-``sphfw.assembly``); this module builds the lists and offers a direct all-pairs search as
-the reference the tests check the cell lists against (review section 2.4).
+Cell lists (review section 2.4: particles binned in cells of the kernel support, each looking
+only into the 3^D adjacent cells) find the pairs within the support radius plus a skin; the
+resulting Verlet list serves every pass of every evaluation until some particle has moved half
+the skin, so the cell walk, which costs as much as the physics, is paid once every few steps.
+A direct all-pairs search is the reference the tests check both against.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from .errors import InstabilityError
 
@@ -81,44 +83,101 @@ def build_cells(x: np.ndarray, size: float) -> CellList:
     return CellList(lo, size, shape, coords, start, order)
 
 
-@njit(cache=True)
-def _pairs_within(x, radius, coords, start, order, shape):
+@njit(inline="always")
+def _stencil_cell(i, s, coords, shape):
+    """Linear index of the s-th of the 3^D cells around particle i's cell, or -1 outside the grid."""
+    dim = coords.shape[1]
+    cell = 0
+    for d in range(dim):
+        c = coords[i, d] + s // 3**d % 3 - 1
+        if c < 0 or c >= shape[d]:
+            return -1
+        cell = cell * shape[d] + c
+    return cell
+
+
+@njit(inline="always")
+def _close(x, i, j, radius2):
+    r2 = 0.0
+    for d in range(x.shape[1]):
+        r2 += (x[i, d] - x[j, d]) ** 2
+    return r2 < radius2
+
+
+@njit(parallel=True, cache=True)
+def _neighbour_list(x, radius, coords, start, order, shape):
     n, dim = x.shape
-    out_i = []
-    out_j = []
-    r2max = radius * radius
-    offsets = np.empty(dim, dtype=np.int64)
-    nstencil = 3**dim
-    for i in range(n):
-        for s in range(nstencil):
-            rem = s
-            cell = 0
-            inside = True
-            for d in range(dim):
-                offsets[d] = rem % 3 - 1
-                rem //= 3
-                c = coords[i, d] + offsets[d]
-                if c < 0 or c >= shape[d]:
-                    inside = False
-                cell = cell * shape[d] + c
-            if not inside:
-                continue
-            for k in range(start[cell], start[cell + 1]):
-                j = order[k]
-                r2 = 0.0
-                for d in range(dim):
-                    r2 += (x[i, d] - x[j, d]) ** 2
-                if j != i and r2 < r2max:
-                    out_i.append(i)
-                    out_j.append(j)
-    return np.array(out_i, dtype=np.int64), np.array(out_j, dtype=np.int64)
+    radius2 = radius * radius
+    counts = np.zeros(n + 1, dtype=np.int64)
+    for i in prange(n):
+        found = 0
+        for s in range(3**dim):
+            cell = _stencil_cell(i, s, coords, shape)
+            if cell >= 0:
+                for k in range(start[cell], start[cell + 1]):
+                    if _close(x, i, order[k], radius2):
+                        found += 1
+        counts[i + 1] = found
+    offsets = np.cumsum(counts)
+    index = np.empty(offsets[-1], dtype=np.int64)
+    for i in prange(n):
+        slot = offsets[i]
+        for s in range(3**dim):
+            cell = _stencil_cell(i, s, coords, shape)
+            if cell >= 0:
+                for k in range(start[cell], start[cell + 1]):
+                    j = order[k]
+                    if _close(x, i, j, radius2):
+                        index[slot] = j
+                        slot += 1
+    return offsets, index
 
 
-def cell_list_pairs(x: np.ndarray, radius: float) -> np.ndarray:
-    """All ordered pairs (i, j), i != j, closer than ``radius``, found through cell lists; (P, 2)."""
+@dataclass
+class NeighbourList:
+    """Verlet list: the neighbours of i (itself included) are index[start[i]:start[i+1]].
+
+    Built with radius = support radius + skin from positions ``x_built``; it holds every pair
+    within the support radius for as long as no particle has moved more than skin / 2.
+    """
+
+    start: np.ndarray
+    index: np.ndarray
+    x_built: np.ndarray
+    skin: float
+
+
+@njit(cache=True)
+def _max_displacement(x, x_built):
+    largest = 0.0
+    for i in range(x.shape[0]):
+        d2 = 0.0
+        for d in range(x.shape[1]):
+            d2 += (x[i, d] - x_built[i, d]) ** 2
+        largest = max(largest, d2)
+    return np.sqrt(largest)
+
+
+def build_neighbour_list(x: np.ndarray, support_radius: float, skin: float) -> NeighbourList:
+    """Verlet list of all pairs closer than support_radius + skin, found through cell lists."""
+    radius = support_radius + skin
     cells = build_cells(x, radius)
-    i, j = _pairs_within(x, radius, cells.coords, cells.start, cells.order, cells.shape)
-    return np.stack([i, j], axis=1)
+    start, index = _neighbour_list(x, radius, cells.coords, cells.start, cells.order, cells.shape)
+    return NeighbourList(start, index, x.copy(), skin)
+
+
+def is_valid(neighbours: NeighbourList, x: np.ndarray) -> bool:
+    """True while every particle has moved less than half the skin since the list was built."""
+    return bool(2.0 * _max_displacement(x, neighbours.x_built) < neighbours.skin)
+
+
+def neighbour_list_pairs(x: np.ndarray, radius: float, skin: float = 0.0) -> np.ndarray:
+    """Ordered pairs (i, j), i != j, closer than ``radius``, from a Verlet list; (P, 2)."""
+    nl = build_neighbour_list(x, radius, skin)
+    i = np.repeat(np.arange(len(x)), np.diff(nl.start))
+    pairs = np.stack([i, nl.index], axis=1)
+    d2 = ((x[pairs[:, 0]] - x[pairs[:, 1]]) ** 2).sum(axis=1)
+    return pairs[(pairs[:, 0] != pairs[:, 1]) & (d2 < radius * radius)]
 
 
 def all_pairs(x: np.ndarray, radius: float) -> np.ndarray:

@@ -8,10 +8,10 @@ from typing import Any
 import numpy as np
 
 from . import geometry
-from .assembly import CELL_ARGS, PASS_FIELDS, CompiledScheme, load_scheme
+from .assembly import PASS_FIELDS, CompiledScheme, load_scheme
 from .config import ResolvedConfig
 from .errors import ConfigError, InstabilityError
-from .neighbours import build_cells
+from .neighbours import NeighbourList, build_cells, build_neighbour_list, is_valid
 from .particles import FLUID, State, make_particles
 from .plugin import EOSPlugin, IntegratorPlugin, KernelPlugin, SceneContext, TimestepPlugin, ViscosityPlugin
 
@@ -113,16 +113,25 @@ class Evaluator:
     scheme: CompiledScheme
     kernel_sigma: float
     cell_size: float
+    skin: float
     params: list[tuple[float, ...]]
     gravity: tuple[float, ...]
     scratch: dict[str, np.ndarray] = field(default_factory=dict)
+    neighbours: NeighbourList | None = None
+    rebuilds: int = 0
+
+    def neighbour_list(self, x: np.ndarray) -> NeighbourList:
+        """The Verlet list, rebuilt once a particle has moved half the skin since the last build."""
+        if self.neighbours is None or not is_valid(self.neighbours, x):
+            self.neighbours = build_neighbour_list(x, self.cell_size, self.skin)
+            self.rebuilds += 1
+        return self.neighbours
 
     def __call__(self, state: State) -> None:
         f = state.fields
-        cells = build_cells(f["x"], self.cell_size)
+        nl = self.neighbour_list(f["x"])
         common = [f[name] for name in PASS_FIELDS]
-        common += [getattr(cells, name) for name in CELL_ARGS]
-        common += [self.kernel_sigma, *self.params]
+        common += [nl.start, nl.index, self.kernel_sigma, *self.params]
         module = self.scheme.module
         if self.scheme.has_sum_pass:
             outputs = [self.scratch[t] for t in self.scheme.source.sum_targets]
@@ -144,10 +153,12 @@ def prepare(cfg: ResolvedConfig) -> tuple[State, Evaluator, SceneContext]:
     assert isinstance(kernel, KernelPlugin)
     n, dim = fields["x"].shape
     params = [_padded(plugins[family].runtime_parameters(ctx)) for family in scheme.source.families_with_terms]
+    support_radius = kernel.support * float(fields["h"].max())
     evaluator = Evaluator(
         scheme,
         kernel.normalisation(dim),
-        kernel.support * float(fields["h"].max()),
+        support_radius,
+        cfg.run.neighbour_skin * support_radius,
         params,
         ctx.gravity,
         {t: np.empty(n) for t in scheme.source.sum_targets},
@@ -280,6 +291,7 @@ class Simulation:
         for arrays in (self.state.fields, self.state.rates):
             for array in arrays.values():
                 array[:] = array[order]
+        self.evaluate.neighbours = None  # its indices refer to the old order
 
     def diagnostics(self, wall: float) -> dict[str, Any]:
         return diagnostics_row(self.state, self.ctx.gravity, self.dt, self.dt_limit, wall)
