@@ -62,7 +62,8 @@ def main() -> None:
             rates[threads].append(r["particles"] * r["steps"] / r["seconds"])
             setups.append(r["setup"])
     n = first["particles"]
-    print(f"{args.config}: {n} particles, {args.steps} steps per sample, {args.repeats} samples per thread count, "
+    print(f"{args.config}: {n} particles, {args.steps} steps per sample after {args.warmup} untimed, "
+          f"{args.repeats} samples per thread count, "
           f"{first['evaluations_per_step']} rate evaluations per step")
     for threads, values in rates.items():
         print(f"  {threads} thread(s): {statistics.median(values) / 1e6:.3f} M particle-steps/s "

@@ -154,7 +154,7 @@ def _guarded_body(terms: list[_BoundTerm], dim: int, walls_in_sums: bool) -> lis
 def _signature(name: str, outputs: list[str], families: list[str], extra: list[str]) -> str:
     args = [*PASS_FIELDS, *NEIGHBOUR_ARGS, "kernel_sigma", *(f"params_{f}" for f in families), *extra, *outputs]
     wrapped = textwrap.fill(", ".join(args), width=88, subsequent_indent="    ")
-    return f"@njit(parallel=True, cache=True)\ndef {name}(\n    {wrapped}\n):"
+    return f"@njit(parallel=True, cache=True, error_model=\"numpy\")\ndef {name}(\n    {wrapped}\n):"
 
 
 def _skip_walls(walls_in_sums: bool, wall_outputs: list[str]) -> list[str]:
