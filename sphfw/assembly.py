@@ -35,6 +35,11 @@ from .plugin import PARTICLE_FIELDS, BoundaryPlugin, KernelPlugin, Plugin, Term
 from .registry import FAMILIES
 
 SCRATCH_PREFIX = "new_"
+PASS_OPTIONS = 'parallel=True, cache=True, error_model="numpy"'
+"""numba options of every generated pass: numpy's error model drops the zero-division branch of
+every float division (a division by zero gives inf or nan, which the health checks catch).
+Fast-math was measured at +4 % on the dam break and is not used: it would let the compiler
+fuse and reorder the pair sums."""
 PASS_FIELDS = PARTICLE_FIELDS
 NEIGHBOUR_ARGS = ("nbr_start", "nbr_index")
 CORE_REDUCTIONS = ("nn", "rmin")
@@ -154,7 +159,7 @@ def _guarded_body(terms: list[_BoundTerm], dim: int, walls_in_sums: bool) -> lis
 def _signature(name: str, outputs: list[str], families: list[str], extra: list[str]) -> str:
     args = [*PASS_FIELDS, *NEIGHBOUR_ARGS, "kernel_sigma", *(f"params_{f}" for f in families), *extra, *outputs]
     wrapped = textwrap.fill(", ".join(args), width=88, subsequent_indent="    ")
-    return f"@njit(parallel=True, cache=True, error_model=\"numpy\")\ndef {name}(\n    {wrapped}\n):"
+    return f"@njit({PASS_OPTIONS})\ndef {name}(\n    {wrapped}\n):"
 
 
 def _skip_walls(walls_in_sums: bool, wall_outputs: list[str]) -> list[str]:
