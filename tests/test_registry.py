@@ -100,7 +100,7 @@ def test_builtin_plugins_are_declared_as_entry_points_in_pyproject() -> None:
     project = tomllib.loads((REPO / "pyproject.toml").read_text())["project"]
     groups = project["entry-points"]
     modules = {p.relative_to(REPO / "plugins").with_suffix("").as_posix().replace("/", ".")
-               for p in (REPO / "plugins" / "sphfw_std").rglob("*.py") if p.name != "__init__.py"}
+               for p in (REPO / "plugins" / "sphfw_std").rglob("*.py") if not p.name.startswith("_")}
     declared = {value.split(":")[0] for group in groups.values() for value in group.values()}
     assert modules == declared, modules ^ declared
     assert set(groups) == {f"sphfw.{f}" for f in FAMILIES}

@@ -15,13 +15,13 @@ from pydantic import Field
 
 from sphfw.particles import FLUID
 from sphfw.plugin import Parameters, SceneContext, Term, TimestepPlugin
-from sphfw.vector import dot
+
+from .._monaghan import mu
 
 
 @njit(inline="always")
 def signal_speed(i, j, r, w, xij, vij, gradw, h, params):  # type: ignore[no-untyped-def]
-    hij = 0.5 * (h[i] + h[j])
-    return abs(hij * dot(vij, xij) / (r * r + 0.01 * hij * hij))
+    return abs(mu(r, xij, vij, 0.5 * (h[i] + h[j])))
 
 
 class CFLParameters(Parameters):

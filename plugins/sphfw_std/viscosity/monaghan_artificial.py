@@ -10,18 +10,17 @@ from numba import njit
 from pydantic import Field
 
 from sphfw.plugin import Parameters, SceneContext, Term, ViscosityPlugin
-from sphfw.vector import dot
+
+from .._monaghan import mu
 
 
 @njit(inline="always")
 def acceleration(i, j, r, w, xij, vij, gradw, rho, c, h, m, params):  # type: ignore[no-untyped-def]
     alpha, beta = params
-    vx = dot(vij, xij)
-    if vx >= 0.0:
+    mu_ij = mu(r, xij, vij, 0.5 * (h[i] + h[j]))
+    if mu_ij >= 0.0:  # receding pair
         return 0.0, 0.0, 0.0
-    hij = 0.5 * (h[i] + h[j])
-    mu = hij * vx / (r * r + 0.01 * hij * hij)
-    pi = (-alpha * 0.5 * (c[i] + c[j]) * mu + beta * mu * mu) / (0.5 * (rho[i] + rho[j]))
+    pi = (-alpha * 0.5 * (c[i] + c[j]) * mu_ij + beta * mu_ij * mu_ij) / (0.5 * (rho[i] + rho[j]))
     return -m[j] * pi, 0.0, 0.0
 
 
