@@ -112,7 +112,7 @@ class Evaluator:
 
     scheme: CompiledScheme
     kernel_sigma: float
-    cell_size: float
+    support_radius: float
     skin: float
     params: list[tuple[float, ...]]
     gravity: tuple[float, ...]
@@ -123,7 +123,7 @@ class Evaluator:
     def neighbour_list(self, x: np.ndarray) -> NeighbourList:
         """The Verlet list, rebuilt once a particle has moved half the skin since the last build."""
         if self.neighbours is None or not is_valid(self.neighbours, x):
-            self.neighbours = build_neighbour_list(x, self.cell_size, self.skin)
+            self.neighbours = build_neighbour_list(x, self.support_radius, self.skin)
             self.rebuilds += 1
         return self.neighbours
 
@@ -181,7 +181,8 @@ def check_health(state: State) -> None:
             )
 
 
-def diagnostics_row(state: State, gravity: tuple[float, ...], dt: float, limit: str, wall: float) -> dict[str, Any]:
+def diagnostics_row(state: State, gravity: tuple[float, ...], dt: float, limit: str, wall: float,
+                    rebuilds: int) -> dict[str, Any]:
     """Conserved and monitored quantities of the fluid at the current time.
 
     The mechanical energy is kinetic plus gravitational (-m g . x); the elastic energy of the
@@ -213,6 +214,7 @@ def diagnostics_row(state: State, gravity: tuple[float, ...], dt: float, limit: 
         "neighbours_max": int(nn.max(initial=0)),
         "min_pair_distance": float(state.rates["rmin"].min(initial=np.inf)),
         "wall_time": wall,
+        "neighbour_list_builds": rebuilds,
     }
 
 
@@ -287,11 +289,11 @@ class Simulation:
         Permutes every field and rate in place; ``id`` keeps each particle's identity and
         snapshots are written in id order.
         """
-        order = build_cells(self.state.fields["x"], self.evaluate.cell_size).order
+        order = build_cells(self.state.fields["x"], self.evaluate.support_radius).order
         for arrays in (self.state.fields, self.state.rates):
             for array in arrays.values():
                 array[:] = array[order]
         self.evaluate.neighbours = None  # its indices refer to the old order
 
     def diagnostics(self, wall: float) -> dict[str, Any]:
-        return diagnostics_row(self.state, self.ctx.gravity, self.dt, self.dt_limit, wall)
+        return diagnostics_row(self.state, self.ctx.gravity, self.dt, self.dt_limit, wall, self.evaluate.rebuilds)

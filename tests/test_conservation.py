@@ -69,7 +69,7 @@ def test_summation_and_continuity_agree_on_a_static_lattice(kernel: str) -> None
         data["scene"]["walls"] = []
         sim = simulation(data)
         x = sim.state.fields["x"]
-        support = sim.evaluate.cell_size
+        support = sim.evaluate.support_radius
         interior = np.all((x > support) & (x < 1.0 - support), axis=1)
         rho[density] = sim.state.fields["rho"][interior]
         drho[density] = sim.state.rates.get("drho", np.zeros(len(x)))[interior]
