@@ -59,23 +59,37 @@ def test_total_mass_is_rho0_times_fluid_volume() -> None:
     assert f["m"][fluid].sum() == pytest.approx(1000.0 * 0.6 * 0.4, rel=1e-12)
 
 
+def static_block(dim: int, kernel: str, density: str) -> dict:
+    """A cube of fluid at rest, no walls, no gravity."""
+    side = {1: 1.0, 2: 1.0, 3: 0.6}[dim]
+    return {
+        "scene": {"dimension": dim, "dx": 0.05, "fluid": [{"box": {"lower": [0.0] * dim, "upper": [side] * dim}}]},
+        "physics": {"kernel": kernel, "density": density, "eos": {"name": "tait", "c0": 20.0}},
+        "run": {"t_end": 1.0, "progress": False},
+        "output": {"every": 1.0},
+    }
+
+
+@pytest.mark.parametrize("dim", [1, 2, 3])
 @pytest.mark.parametrize("kernel", REG.names("kernel"))
-def test_summation_and_continuity_agree_on_a_static_lattice(kernel: str) -> None:
+def test_summation_and_continuity_agree_on_a_static_lattice(kernel: str, dim: int) -> None:
     rho = {}
     drho = {}
     for density in ("summation", "continuity"):
-        data = small_tank(dx=0.05, depth=1.0, width=1.0, kernel=kernel, density=density, eos={"name": "tait", "c0": 20.0})
-        data["scene"]["gravity"] = None
-        data["scene"]["walls"] = []
+        data = static_block(dim, kernel, density)
+        side = data["scene"]["fluid"][0]["box"]["upper"][0]
         sim = simulation(data)
         x = sim.state.fields["x"]
         support = sim.evaluate.support_radius
-        interior = np.all((x > support) & (x < 1.0 - support), axis=1)
+        interior = np.all((x > support) & (x < side - support), axis=1)
+        assert interior.sum() > 0
         rho[density] = sim.state.fields["rho"][interior]
         drho[density] = sim.state.rates.get("drho", np.zeros(len(x)))[interior]
     # Continuity: a lattice at rest has no velocity divergence, so rho stays rho0 exactly.
     assert np.all(rho["continuity"] == 1000.0) and np.abs(drho["continuity"]).max() < 1e-9
-    # Summation: rho0 * sum_j dx^2 W_ij, off by the kernel's lattice quadrature error
-    # (measured 0.01 % for cubic h=1.3dx, 0.5 % for Wendland C2 h=1.5dx); 1 % bounds both.
+    # Summation: rho0 * sum_j dx^D W_ij, off by the kernel's lattice quadrature error
+    # (measured, 1D/2D/3D: cubic h = 1.3 dx +0.35/-0.005/-0.27 %, Wendland C2 h = 1.5 dx
+    # +0.31/+0.51/+0.31 %); 1 % bounds them, while a wrong sigma_D or h^D scaling is off by
+    # tens of percent.
     assert np.abs(rho["summation"] / rho["continuity"] - 1.0).max() < 0.01
     assert np.ptp(rho["summation"]) < 1e-9 * 1000.0  # identical neighbourhoods, identical sums
