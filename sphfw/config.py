@@ -37,7 +37,7 @@ Side = Literal["left", "right", "bottom", "top", "back", "front"]
 
 
 class Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
 
 
 class Box(Strict):
@@ -66,6 +66,9 @@ class Scene(Strict):
     gravity: Optional[list[float]] = Field(None, description="body acceleration (m/s^2); zero if omitted")
     fluid: list[FluidBlock] = Field(min_length=1, description="fluid regions")
     walls: list[Tank] = Field(default_factory=list, description="wall regions")
+    max_particles: int = Field(
+        10_000_000, ge=1, description="refuse scenes with more particles than this (a typo in dx must not exhaust memory)"
+    )
     hydrostatic_start: bool = Field(
         True,
         description="start at the hydrostatic pressure rho0 |g| depth below the highest fluid surface "

@@ -39,7 +39,7 @@ PARTICLE_FIELDS = ("x", "v", "rho", "p", "c", "m", "h", "kind")
 class Parameters(BaseModel):
     """Base of every plugin's parameter model: unknown keys are errors, not ignored."""
 
-    model_config = ConfigDict(extra="forbid", validate_assignment=True)
+    model_config = ConfigDict(extra="forbid", validate_assignment=True, allow_inf_nan=False)
 
 
 class NoParameters(Parameters):

@@ -38,9 +38,27 @@ def scene_context(cfg: ResolvedConfig) -> SceneContext:
     return ctx
 
 
+def _expected_particles(cfg: ResolvedConfig) -> float:
+    """Lattice sites in the fluid boxes and the walls' outer boxes, before generating them."""
+    scene = cfg.scene
+
+    def sites(lower: list[float], upper: list[float], pad: float = 0.0) -> float:
+        return float(np.prod([(u - lo + 2 * pad) / scene.dx for lo, u in zip(lower, upper)]))
+
+    fluid = sum(sites(b.box.lower, b.box.upper) for b in scene.fluid)
+    walls = sum(sites(t.inner.lower, t.inner.upper, t.layers * scene.dx) for t in scene.walls)
+    return fluid + walls
+
+
 def build_particles(cfg: ResolvedConfig, ctx: SceneContext) -> dict[str, np.ndarray]:
     scene = cfg.scene
     dim = scene.dimension
+    expected = _expected_particles(cfg)
+    if expected > scene.max_particles:
+        raise ConfigError(
+            f"{cfg.source}: scene.dx: {scene.dx} m gives about {expected:.3g} particles, more than "
+            f"scene.max_particles = {scene.max_particles}"
+        )
     empty = np.zeros((0, dim))
     fluid = np.concatenate([geometry.filled_box(b.box.lower, b.box.upper, scene.dx) for b in scene.fluid] or [empty])
     walls = np.concatenate(

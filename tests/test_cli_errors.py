@@ -82,6 +82,9 @@ def test_missing_file(tmp_path) -> None:  # type: ignore[no-untyped-def]
     ("scene.dx", "expected dotted.key=value"),
     ("scene.dx=[0.1", "not valid YAML"),
     ("physics.eos.c0=-3", "physics.eos.c0"),
+    ("physics.eos.c0=.inf", "physics.eos.c0: Input should be a finite number"),
+    ("scene.gravity=[.nan, -9.81]", "scene.gravity.0: Input should be a finite number"),
+    ("scene.dx=1e-6", "more than scene.max_particles"),
 ])
 def test_bad_override(write_config, override: str, expected: str) -> None:  # type: ignore[no-untyped-def]
     result = invoke("validate", str(write_config(small_tank())), "--set", override)
