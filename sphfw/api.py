@@ -4,6 +4,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+import h5py
 import numpy as np
 import xarray as xr
 
@@ -37,7 +38,12 @@ class RunData:
 
     @property
     def times(self) -> np.ndarray:
-        return np.array([float(read_snapshot(p).attrs["time"]) for p in self.snapshot_files])
+        """Snapshot times, read from the files' attributes only."""
+        times = []
+        for path in self.snapshot_files:
+            with h5py.File(path, "r") as fh:
+                times.append(float(fh.attrs["time"]))
+        return np.array(times)
 
     def snapshot(self, index: int) -> xr.Dataset:
         return read_snapshot(self.snapshot_files[index])

@@ -274,7 +274,7 @@ FLUID = 0
 SUPPORT = {float(kernel.support)!r}
 '''
     parts = [header, sum_src, _particle_pass(by_stage["particle"], families), force_src]
-    source = "\n\n".join(p for p in parts if p) + "\n"
+    source = "\n\n\n".join(p.strip("\n") for p in parts if p) + "\n"
     deps = _package_sources(funcs)
     digest = hashlib.sha256()
     for text in [source, *deps, numba.__version__, np.__version__, sys.version]:
