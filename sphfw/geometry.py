@@ -47,8 +47,12 @@ def wall_layers(lower: Sequence[float], upper: Sequence[float], dx: float, layer
         if hi_name not in open_sides:
             outer_hi[axis] += thickness
     points = lattice(outer_lo, outer_hi, dx)
-    inside = np.all((points > lower) & (points < upper), axis=1)
-    return np.ascontiguousarray(points[~inside])
+    return np.ascontiguousarray(points[~inside_box(points, lower, upper)])
+
+
+def inside_box(points: np.ndarray, lower: Sequence[float], upper: Sequence[float]) -> np.ndarray:
+    """Which points lie strictly inside the box [lower, upper]."""
+    return np.all((points > np.asarray(lower)) & (points < np.asarray(upper)), axis=1)
 
 
 def particle_mass(rho0: float, dx: float, dim: int) -> float:

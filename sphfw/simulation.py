@@ -75,10 +75,6 @@ def build_particles(cfg: ResolvedConfig, ctx: SceneContext) -> dict[str, np.ndar
     return fields
 
 
-def _inside(points: np.ndarray, lower: list[float], upper: list[float]) -> np.ndarray:
-    return np.all((points > np.asarray(lower)) & (points < np.asarray(upper)), axis=1)
-
-
 def _check_fluid_placement(cfg: ResolvedConfig, fluid: np.ndarray) -> None:
     """Fluid boxes must not overlap (particles would coincide) nor reach outside the walls."""
     blocks = cfg.scene.fluid
@@ -91,7 +87,7 @@ def _check_fluid_placement(cfg: ResolvedConfig, fluid: np.ndarray) -> None:
     if cfg.scene.walls:
         enclosed = np.zeros(len(fluid), dtype=bool)
         for tank in cfg.scene.walls:
-            enclosed |= _inside(fluid, tank.inner.lower, tank.inner.upper)
+            enclosed |= geometry.inside_box(fluid, tank.inner.lower, tank.inner.upper)
         if not enclosed.all():
             raise ConfigError(
                 f"{cfg.source}: scene.fluid: {int((~enclosed).sum())} fluid particles lie outside every "
