@@ -2,12 +2,15 @@
 
 For a choice of plugins and a dimension, this module writes the source of a small Python
 module (a real file in the cache folder, named by a hash of everything it depends on) that
-imports each plugin's ``@njit`` terms and calls them from three passes:
+imports each plugin's ``@njit`` terms and calls them from an ordered list of passes
+(:func:`plan_passes`):
 
-* ``sum_pass``: a neighbour loop for fields defined by kernel sums (summation density);
-* ``particle_pass``: per-particle terms (the equation of state);
+* ``pass_<k>_sum``: neighbour loops for fields defined by kernel sums (summation density, a
+  Shepard sum, a renormalisation matrix);
+* ``pass_<k>_particle``: per-particle terms (the equation of state, a matrix inversion);
 * ``force_pass``: one neighbour loop doing every pair term of the right-hand side at once
-  (density rate, pressure gradient, viscosity, wall forces, time-step reductions).
+  (density rate, pressure gradient, viscosity, wall forces, time-step reductions);
+* ``<family>_pass_<k>_...``: the passes of a plugin's periodic terms (a density filter).
 
 The passes are ``@njit(parallel=True, cache=True)``, so a later process with the same plugin
 choice loads machine code from numba's cache and compiles nothing. Numbers a user may vary
@@ -21,8 +24,9 @@ import importlib.util
 import inspect
 import os
 import sys
+import itertools
 import textwrap
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from types import ModuleType
 from typing import Any
@@ -35,6 +39,8 @@ from .particles import FLUID, OUTSIDE
 from .plugin import (
     CORE_FIELDS,
     OPTIONAL_FIELDS,
+    PARTICLE_FIELDS,
+    VECTOR_FIELDS,
     BoundaryPlugin,
     KernelPlugin,
     Plugin,
@@ -70,26 +76,40 @@ class _BoundTerm:
 
 
 @dataclass
+class PassPlan:
+    """One compiled pass: a neighbour loop (``sum``, ``force``) or a loop over particles."""
+
+    name: str
+    """Name of the generated function."""
+    kind: str
+    terms: list[_BoundTerm]
+    targets: list[str] = field(default_factory=list)
+    """Fields a sum pass writes (through scratch arrays, after the pass) or rates a force pass fills."""
+
+
+@dataclass
 class SchemeSource:
     """The generated source and what the Python side needs to call it."""
 
     source: str
     key: str
     families_with_terms: list[str]
-    sum_targets: list[str]
-    force_targets: list[str]
+    passes: list[PassPlan]
+    """The passes of one right-hand-side evaluation, in order; the last is the force pass."""
+    periodic: dict[str, list[PassPlan]]
+    """Family -> the passes its periodic terms form, run every ``interval_steps()`` steps."""
     rates: dict[str, str]
     """Evolved field (besides x and v) -> the force-pass target holding its rate."""
-    fields: tuple[str, ...]
-    """The particle arrays the passes take, in order (core fields, then the optional ones used)."""
+    fields: dict[str, tuple[int, ...]]
+    """The particle arrays the passes take, in order (core fields, the optional ones used, the
+    plugins' auxiliary fields), with the shape of one particle's entry."""
+
+    @property
+    def force_targets(self) -> list[str]:
+        return self.passes[-1].targets
 
 
-def _collect_terms(plugins: dict[str, Plugin]) -> tuple[list[_BoundTerm], tuple[str, ...]]:
-    """The terms of the chosen plugins and the particle fields the passes need.
-
-    An optional field exists when a term that does not merely require it touches it; terms that
-    require a field nobody brings are left out.
-    """
+def _bind_terms(plugins: dict[str, Plugin]) -> list[_BoundTerm]:
     bound = []
     for family in FAMILIES:
         plugin = plugins.get(family)
@@ -97,15 +117,70 @@ def _collect_terms(plugins: dict[str, Plugin]) -> tuple[list[_BoundTerm], tuple[
             continue
         for k, term in enumerate(plugin.terms()):
             bound.append(_BoundTerm(family, f"{family}_{k}_{term.python_function.__name__}", term))
+    return bound
+
+
+def _auxiliary_fields(plugins: dict[str, Plugin], dim: int) -> dict[str, tuple[int, ...]]:
+    """The auxiliary fields the chosen plugins declare; a name declared twice must agree."""
+    shapes: dict[str, tuple[int, ...]] = {}
+    for family in FAMILIES:
+        plugin = plugins.get(family)
+        for spec in plugin.auxiliary_fields() if plugin is not None else []:
+            shape = spec.components(dim)
+            if spec.name in PARTICLE_FIELDS or shapes.get(spec.name, shape) != shape:
+                raise ValueError(f"{family} plugin {type(plugin).__name__}: field {spec.name!r} clashes with another field")
+            shapes[spec.name] = shape
+    return shapes
+
+
+def _collect_terms(plugins: dict[str, Plugin], dim: int) -> tuple[list[_BoundTerm], dict[str, tuple[int, ...]]]:
+    """The terms of the chosen plugins and the particle fields the passes need, with shapes.
+
+    An optional field exists when a term that does not merely require it touches it; terms that
+    require a field nobody brings are left out.
+    """
+    bound = _bind_terms(plugins)
     brought = set().union(*(bt.term.fields for bt in bound if not bt.term.requires))
     optional = tuple(f for f in OPTIONAL_FIELDS if f in brought)
     kept = [bt for bt in bound if set(bt.term.requires) <= set(optional)]
-    return kept, CORE_FIELDS + optional
+    shapes = {name: ((dim,) if name in VECTOR_FIELDS else ()) for name in CORE_FIELDS + optional}
+    shapes.update(_auxiliary_fields(plugins, dim))
+    for bt in kept:
+        named = bt.term.fields | ({bt.term.target} if bt.term.stage == "sum" else set())
+        unknown = sorted(named - set(shapes))
+        if unknown:
+            raise ValueError(f"{bt.family} term {bt.alias}: unknown particle fields {unknown}")
+        if bt.term.stage == "sum" and bt.term.reduction == "max" and shapes[bt.term.target]:
+            raise ValueError(f"{bt.family} term {bt.alias}: a max reduction needs a scalar target")
+    return kept, shapes
 
 
-def scheme_fields(plugins: dict[str, Plugin]) -> tuple[str, ...]:
-    """The particle fields a choice of plugins needs: the core ones and the optional ones used."""
-    return _collect_terms(plugins)[1]
+def scheme_fields(plugins: dict[str, Plugin], dim: int) -> dict[str, tuple[int, ...]]:
+    """The particle fields a choice of plugins needs (core, optional used, auxiliary), with the
+    shape of one particle's entry."""
+    return _collect_terms(plugins, dim)[1]
+
+
+def plan_passes(terms: list[_BoundTerm], prefix: str = "") -> list[PassPlan]:
+    """Group sum and particle terms, kept in family order, into the fewest passes their data
+    flow allows.
+
+    A term joins the pass before it when that pass is of its kind, except a sum term reading a
+    field the pass sums (neighbours' new values exist only once the pass is over): it starts a
+    new neighbour pass. Particle terms run in order for each particle, so a later one sees what
+    an earlier one wrote.
+    """
+    passes: list[PassPlan] = []
+    for bt in terms:
+        stage = bt.term.stage
+        last = passes[-1] if passes else None
+        if last is None or last.kind != stage or (stage == "sum" and set(bt.term.reads) & set(last.targets)):
+            last = PassPlan(f"{prefix}pass_{len(passes) + 1}_{stage}", stage, [])
+            passes.append(last)
+        last.terms.append(bt)
+        if stage == "sum" and bt.term.target not in last.targets:
+            last.targets.append(bt.term.target)
+    return passes
 
 
 def _tuple(expr: str, dim: int) -> str:
@@ -190,24 +265,37 @@ def _term_call(bt: _BoundTerm) -> str:
     return f"{bt.alias}(i, j, r, w, xij, vij, gradw{reads}, params_{bt.family})"
 
 
-def _pair_block(terms: list[_BoundTerm], dim: int, i_may_be_wall: bool) -> list[str]:
+def _entries(shape: tuple[int, ...]) -> list[str]:
+    """Index suffixes of one particle's entry of a field, in C order: ``""`` for a scalar."""
+    return ["".join(f", {k}" for k in index) for index in itertools.product(*(range(n) for n in shape))]
+
+
+def _accumulators(target: str, shape: tuple[int, ...]) -> list[str]:
+    return [f"acc_{target}"] if not shape else [f"acc_{target}_{k}" for k in range(len(_entries(shape)))]
+
+
+def _pair_block(terms: list[_BoundTerm], shape: LoopShape, i_may_be_wall: bool) -> list[str]:
     """Accumulate the pair terms of one kind of pair (interior or fluid-wall)."""
     lines = []
     for bt in terms:
-        if bt.term.target == "dv":
+        target = bt.term.target
+        if target == "dv":
             continue
-        acc = f"acc_{bt.term.target}"
+        accs = _accumulators(target, shape.fields.get(target, ()) if bt.term.stage == "sum" else ())
         if bt.term.reduction == "max":
-            lines.append(f"{acc} = max({acc}, {_term_call(bt)})")
+            lines.append(f"{accs[0]} = max({accs[0]}, {_term_call(bt)})")
+        elif len(accs) == 1:
+            lines.append(f"{accs[0]} += {_term_call(bt)}")
         else:
-            lines.append(f"{acc} += {_term_call(bt)}")
+            lines.append(f"{bt.alias}_value = {_term_call(bt)}")
+            lines += [f"{acc} += {bt.alias}_value[{k}]" for k, acc in enumerate(accs)]
     momentum = [bt for bt in terms if bt.term.target == "dv"]
     if not momentum:
         return lines
     acceleration = [f"pair_a{k}, pair_b{k}, pair_c{k} = {_term_call(bt)}" for k, bt in enumerate(momentum)]
     for coef in "abc":
         acceleration.append(f"{coef}_sum = " + " + ".join(f"pair_{coef}{k}" for k in range(len(momentum))))
-    acceleration += [f"acc_dv{d} += a_sum * gradw[{d}] + b_sum * xij[{d}] + c_sum * vij[{d}]" for d in range(dim)]
+    acceleration += [f"acc_dv{d} += a_sum * gradw[{d}] + b_sum * xij[{d}] + c_sum * vij[{d}]" for d in range(shape.dim)]
     if i_may_be_wall:  # walls do not move: skip their acceleration
         return lines + ["if i_moves:"] + ["    " + line for line in acceleration]
     return lines + acceleration
@@ -215,9 +303,9 @@ def _pair_block(terms: list[_BoundTerm], dim: int, i_may_be_wall: bool) -> list[
 
 def _guarded_body(terms: list[_BoundTerm], shape: LoopShape) -> list[str]:
     """The pair terms, each under the guard of the pairs it applies to."""
-    dim, walls_in_sums = shape.dim, shape.walls_in_sums
-    inner = _pair_block([bt for bt in terms if bt.term.pairs == "interior"], dim, i_may_be_wall=walls_in_sums)
-    wall = _pair_block([bt for bt in terms if bt.term.pairs == "fluid_wall"], dim, i_may_be_wall=False)
+    walls_in_sums = shape.walls_in_sums
+    inner = _pair_block([bt for bt in terms if bt.term.pairs == "interior"], shape, i_may_be_wall=walls_in_sums)
+    wall = _pair_block([bt for bt in terms if bt.term.pairs == "fluid_wall"], shape, i_may_be_wall=False)
     lines: list[str] = []
     if inner:
         lines += inner if walls_in_sums else ["if kind[j] == FLUID:"] + ["    " + line for line in inner]
@@ -227,7 +315,7 @@ def _guarded_body(terms: list[_BoundTerm], shape: LoopShape) -> list[str]:
     return lines
 
 
-def _signature(name: str, outputs: list[str], families: list[str], extra: list[str], fields: tuple[str, ...]) -> str:
+def _signature(name: str, outputs: list[str], families: list[str], extra: list[str], fields: dict[str, tuple[int, ...]]) -> str:
     args = [*fields, *NEIGHBOUR_ARGS, "kernel_sigma", *(f"params_{f}" for f in families), *extra, *outputs]
     wrapped = textwrap.fill(", ".join(args), width=88, subsequent_indent="    ")
     return f"@njit({PASS_OPTIONS})\ndef {name}(\n    {wrapped}\n):"
@@ -240,41 +328,51 @@ def _skip_inert(walls_in_sums: bool, outputs: list[str]) -> list[str]:
     return [f"    if {inert}:", *("        " + line for line in outputs), "        continue"]
 
 
-def _sum_pass(terms: list[_BoundTerm], shape: LoopShape, families: list[str]) -> tuple[str, list[str]]:
-    targets = sorted({bt.term.target for bt in terms})
-    outputs = [SCRATCH_PREFIX + t for t in targets]
+def _sum_pass(plan: PassPlan, shape: LoopShape, families: list[str]) -> str:
+    """A neighbour loop writing kernel sums into scratch arrays ``new_<field>`` (the Python side
+    copies them into the fields once every particle is done)."""
+    kept, init, store = [], [], []
+    for t in plan.targets:
+        entries = _entries(shape.fields[t])
+        kept += [f"{SCRATCH_PREFIX}{t}[i{e}] = {t}[i{e}]" for e in entries]
+        accs = _accumulators(t, shape.fields[t])
+        init += [f"    {acc} = 0.0" for acc in accs]
+        store += [f"    {SCRATCH_PREFIX}{t}[i{e}] = {acc}" for e, acc in zip(entries, accs)]
     body = [
         "n = x.shape[0]",
         "for i in prange(n):",
-        *_skip_inert(shape.walls_in_sums, [f"{SCRATCH_PREFIX}{t}[i] = {t}[i]" for t in targets]),
-        *(f"    acc_{t} = 0.0" for t in targets),
-        *("    " + line for line in _neighbour_loop(shape, _guarded_body(terms, shape), skip_self=False)),
-        *(f"    {SCRATCH_PREFIX}{t}[i] = acc_{t}" for t in targets),
+        *_skip_inert(shape.walls_in_sums, kept),
+        *init,
+        *("    " + line for line in _neighbour_loop(shape, _guarded_body(plan.terms, shape), skip_self=False)),
+        *store,
     ]
-    return _signature("sum_pass", outputs, families, [], shape.fields) + "\n" + textwrap.indent("\n".join(body), "    "), targets
+    outputs = [SCRATCH_PREFIX + t for t in plan.targets]
+    return _signature(plan.name, outputs, families, [], shape.fields) + "\n" + textwrap.indent("\n".join(body), "    ")
 
 
-def _particle_pass(terms: list[_BoundTerm], shape: LoopShape, families: list[str]) -> str:
+def _particle_pass(plan: PassPlan, shape: LoopShape, families: list[str]) -> str:
     body = ["n = x.shape[0]", "for i in prange(n):"]
-    for bt in terms:
+    for bt in plan.terms:
         outs = [f"{bt.alias}_{w}" for w in bt.term.writes]
         reads = "".join(f", {name}" for name in bt.term.reads)
         body.append(f"    {', '.join(outs)}{',' if len(outs) == 1 else ''} = {bt.alias}(i{reads}, params_{bt.family})")
-        body += [f"    {w}[i] = {o}" for w, o in zip(bt.term.writes, outs)]
-    if not terms:
-        body.append("    pass")
-    return _signature("particle_pass", [], families, [], shape.fields) + "\n" + textwrap.indent("\n".join(body), "    ")
+        for written, out in zip(bt.term.writes, outs):
+            entries = _entries(shape.fields[written])
+            if entries == [""]:
+                body.append(f"    {written}[i] = {out}")
+            else:
+                body += [f"    {written}[i{e}] = {out}[{k}]" for k, e in enumerate(entries)]
+    return _signature(plan.name, [], families, [], shape.fields) + "\n" + textwrap.indent("\n".join(body), "    ")
 
 
-def _force_pass(terms: list[_BoundTerm], shape: LoopShape, families: list[str]) -> tuple[str, list[str]]:
+def _force_pass(plan: PassPlan, shape: LoopShape, families: list[str]) -> str:
     dim = shape.dim
-    scalar = [bt for bt in terms if bt.term.target != "dv"]
-    targets = sorted({bt.term.target for bt in scalar})
+    targets = plan.targets
     outputs = ["dv", *targets, *CORE_REDUCTIONS]
     init = [f"acc_dv{d} = 0.0" for d in range(dim)]
     init += [f"acc_{t} = 0.0" for t in targets]  # a max reduction is over non-negative values
     init += ["acc_nn = 0", "acc_rmin = np.inf"]
-    body = _guarded_body(terms, shape) + ["acc_nn += 1", "acc_rmin = min(acc_rmin, r)"]
+    body = _guarded_body(plan.terms, shape) + ["acc_nn += 1", "acc_rmin = min(acc_rmin, r)"]
     zero_rates = [*(f"dv[i, {d}] = 0.0" for d in range(dim)), *(f"{t}[i] = 0.0" for t in targets), "nn[i] = 0", "rmin[i] = np.inf"]
     lines = [
         "n = x.shape[0]",
@@ -291,7 +389,25 @@ def _force_pass(terms: list[_BoundTerm], shape: LoopShape, families: list[str]) 
         "    nn[i] = acc_nn",
         "    rmin[i] = acc_rmin",
     ]
-    return _signature("force_pass", outputs, families, ["gravity"], shape.fields) + "\n" + textwrap.indent("\n".join(lines), "    "), targets
+    return _signature(plan.name, outputs, families, ["gravity"], shape.fields) + "\n" + textwrap.indent("\n".join(lines), "    ")
+
+
+def _pass_source(plan: PassPlan, shape: LoopShape, families: list[str]) -> str:
+    writer = {"sum": _sum_pass, "particle": _particle_pass, "force": _force_pass}[plan.kind]
+    return writer(plan, shape, families)
+
+
+def _plan(terms: list[_BoundTerm]) -> tuple[list[PassPlan], dict[str, list[PassPlan]]]:
+    """The evaluation's passes (ending with the force pass) and each family's periodic passes."""
+    evaluation = [bt for bt in terms if bt.term.schedule == "evaluation"]
+    force = [bt for bt in evaluation if bt.term.stage == "force"]
+    passes = plan_passes([bt for bt in evaluation if bt.term.stage != "force"])
+    passes.append(PassPlan("force_pass", "force", force, sorted({bt.term.target for bt in force if bt.term.target != "dv"})))
+    periodic: dict[str, list[PassPlan]] = {}
+    for bt in terms:
+        if bt.term.schedule == "periodic":
+            periodic.setdefault(bt.family, []).append(bt)  # type: ignore[arg-type]
+    return passes, {family: plan_passes(bts, f"{family}_") for family, bts in periodic.items()}  # type: ignore[arg-type]
 
 
 def _package_sources(funcs: list[Any]) -> list[str]:
@@ -319,10 +435,10 @@ def generate(plugins: dict[str, Plugin], dimension: int, periodic: tuple[bool, .
     assert isinstance(kernel, KernelPlugin) and isinstance(boundary, BoundaryPlugin)
     walls_in_sums = boundary.walls_in_sums
     pair_average = smoothing.pair_average if isinstance(smoothing, SmoothingLengthPlugin) else "mean_h"
-    terms, fields = _collect_terms(plugins)
+    terms, fields = _collect_terms(plugins, dimension)
     shape = LoopShape(dimension, tuple(periodic) or (False,) * dimension, pair_average, walls_in_sums, fields)
     families = sorted({bt.family for bt in terms}, key=list(FAMILIES).index)
-    by_stage = {stage: [bt for bt in terms if bt.term.stage == stage] for stage in ("sum", "particle", "force")}
+    passes, periodic_passes = _plan(terms)
 
     imports = []
     funcs = [kernel.shape, kernel.dshape] + [bt.term.func for bt in terms]
@@ -330,9 +446,9 @@ def generate(plugins: dict[str, Plugin], dimension: int, periodic: tuple[bool, .
         py = getattr(func, "py_func", func)
         imports.append(f"from {py.__module__} import {py.__name__} as {alias}")
     choice = "\n".join(f"  {family}: {type(plugins[family]).__module__}.{type(plugins[family]).__name__}" for family in FAMILIES if family in plugins)
-
-    sum_src, sum_targets = _sum_pass(by_stage["sum"], shape, families) if by_stage["sum"] else ("", [])
-    force_src, force_targets = _force_pass(by_stage["force"], shape, families)
+    order = " -> ".join(p.name for p in passes)
+    every = "".join(f"\nEvery {plugins[family].interval_steps()} steps ({family}): " + " -> ".join(p.name for p in plans)
+                    for family, plans in periodic_passes.items())
     periodic_axes = ", ".join("xyz"[d] for d in range(dimension) if shape.periodic[d]) or "none"
     header = f'''"""Compiled passes generated by sphfw.assembly; regenerated from the plugins, do not edit.
 
@@ -340,6 +456,7 @@ Dimension {dimension}; periodic axes: {periodic_axes}; pairs use {pair_average} 
 walls {"take part in the interior sums" if walls_in_sums else "act on the fluid through wall terms only"}.
 Plugins:
 {choice}
+One evaluation: {order}{every}
 """
 import numpy as np
 from numba import njit, prange
@@ -351,14 +468,15 @@ FLUID = {FLUID}
 OUTSIDE = {OUTSIDE}
 SUPPORT = {float(kernel.support)!r}
 '''
-    parts = [header, _kernel_pair_function(dimension), sum_src, _particle_pass(by_stage["particle"], shape, families), force_src]
+    all_passes = passes + [p for plans in periodic_passes.values() for p in plans]
+    parts = [header, _kernel_pair_function(dimension), *(_pass_source(p, shape, families) for p in all_passes)]
     source = "\n\n\n".join(p.strip("\n") for p in parts if p) + "\n"
     deps = _package_sources(funcs)
     digest = hashlib.sha256()
     for text in [source, *deps, numba.__version__, np.__version__, sys.version]:
         digest.update(text.encode())
-    rates = {bt.term.rate_of: bt.term.target for bt in by_stage["force"] if bt.term.rate_of}
-    return SchemeSource(source, digest.hexdigest()[:16], families, sum_targets, force_targets, rates, fields)
+    rates = {bt.term.rate_of: bt.term.target for bt in passes[-1].terms if bt.term.rate_of}
+    return SchemeSource(source, digest.hexdigest()[:16], families, passes, periodic_passes, rates, fields)
 
 
 @dataclass
@@ -368,10 +486,6 @@ class CompiledScheme:
     module: ModuleType
     path: Path
     source: SchemeSource
-
-    @property
-    def has_sum_pass(self) -> bool:
-        return bool(self.source.sum_targets)
 
 
 def load_scheme(plugins: dict[str, Plugin], dimension: int, periodic: tuple[bool, ...] = ()) -> CompiledScheme:

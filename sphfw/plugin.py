@@ -15,7 +15,16 @@ parameters:
   A scalar target (``rho``, ``drho``, ``vsig``) receives a float, summed or max-reduced
   over neighbours (a max reduction is for non-negative values: 0 without neighbours); the vector target ``dv`` receives ``(a, b, c)`` meaning
   ``dv_i += a gradw + b xij + c vij``, the form every pair force of the catalogue so far has.
-* ``stage="particle"``: ``f(i, *reads, params)`` returns one float per name in ``writes``.
+  A ``sum`` term may target a plugin's vector or matrix field (:class:`FieldSpec`): it then
+  returns a tuple of the field's components, flattened in C order.
+* ``stage="particle"``: ``f(i, *reads, params)`` returns one value per name in ``writes`` (a
+  float for a scalar field, a flattened tuple for a vector or matrix field).
+
+A right-hand-side evaluation is an ordered list of passes (``sphfw.assembly.plan_passes``): the
+``sum`` and ``particle`` terms in family order, grouped into as few neighbour and per-particle
+passes as their data flow allows, then one force pass with every ``force`` term. Terms with
+``schedule="periodic"`` form a separate list of passes that runs every
+:meth:`Plugin.interval_steps` steps instead (e.g. a Shepard density filter).
 
 Run-time parameters are returned by :meth:`Plugin.runtime_parameters`, so a parameter
 change never recompiles; the compiled code depends only on the choice of plugins.
@@ -29,6 +38,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict
 
 Stage = Literal["sum", "particle", "force"]
+Schedule = Literal["evaluation", "periodic"]
 Pairs = Literal["interior", "fluid_wall"]
 Reduction = Literal["sum", "max"]
 
@@ -40,6 +50,25 @@ OPTIONAL_FIELDS = ("e",)
 OPTIONAL_FIELD_START = {"e": 0.0}
 """Value an optional field starts from before the scene's initial state is applied."""
 PARTICLE_FIELDS = CORE_FIELDS + OPTIONAL_FIELDS
+VECTOR_FIELDS = ("x", "v")
+
+
+@dataclass(frozen=True)
+class FieldSpec:
+    """A per-particle array a plugin brings for its own terms: a gradient, a correction matrix.
+
+    ``shape`` gives the size of each axis after the particle axis as ``"dim"`` or ``"dim+1"``
+    (``()`` scalar, ``("dim",)`` vector, ``("dim", "dim")`` matrix). The array starts at zero
+    and is allocated only when the plugin is chosen; two plugins may share a field by declaring
+    the same name and shape.
+    """
+
+    name: str
+    shape: tuple[Literal["dim", "dim+1"], ...] = ()
+    description: str = ""
+
+    def components(self, dim: int) -> tuple[int, ...]:
+        return tuple(dim + 1 if axis == "dim+1" else dim for axis in self.shape)
 
 
 class Parameters(BaseModel):
@@ -73,19 +102,22 @@ class Term:
     requires: tuple[str, ...] = ()
     """Optional fields this term needs that it does not itself bring: the term is part of the
     scheme only when another chosen plugin allocates them (e.g. viscous heating needs ``e``)."""
+    schedule: Schedule = "evaluation"
+    """``"evaluation"``: part of every right-hand-side evaluation; ``"periodic"``: run every
+    ``interval_steps()`` steps of the plugin, between two steps (``sum`` and ``particle`` only)."""
 
     def __post_init__(self) -> None:
-        unknown = [f for f in self.reads if f not in PARTICLE_FIELDS]
-        if unknown:
-            raise ValueError(f"term {self.func}: unknown particle fields {unknown}")
+        # Field names are checked by the assembler, which knows the fields the chosen plugins bring.
         if self.stage == "particle" and not self.writes:
             raise ValueError(f"particle term {self.func} must declare what it writes")
         if self.stage != "particle" and not self.target:
             raise ValueError(f"pair term {self.func} must declare its target")
-        if self.stage == "sum" and (self.target not in PARTICLE_FIELDS or self.target == "kind"):
-            raise ValueError(f"sum term {self.func} must target a scalar particle field, not {self.target!r}")
-        if self.rate_of and (self.stage != "force" or self.rate_of not in PARTICLE_FIELDS or self.target == "dv"):
-            raise ValueError(f"term {self.func}: rate_of needs a scalar force-stage target and a particle field")
+        if self.stage == "sum" and self.target in ("kind", *VECTOR_FIELDS):
+            raise ValueError(f"sum term {self.func} cannot target {self.target!r}")
+        if self.rate_of and (self.stage != "force" or self.target == "dv"):
+            raise ValueError(f"term {self.func}: rate_of needs a scalar force-stage target")
+        if self.schedule == "periodic" and self.stage == "force":
+            raise ValueError(f"term {self.func}: periodic terms are sum or particle terms")
         if any(f not in OPTIONAL_FIELDS for f in self.requires):
             raise ValueError(f"term {self.func}: requires names optional fields only ({', '.join(OPTIONAL_FIELDS)})")
 
@@ -128,6 +160,14 @@ class Plugin:
     def terms(self) -> list[Term]:
         """Compiled contributions of this plugin; none by default."""
         return []
+
+    def auxiliary_fields(self) -> list[FieldSpec]:
+        """Per-particle arrays this plugin's terms compute and read besides the particle fields."""
+        return []
+
+    def interval_steps(self) -> int:
+        """Steps between two runs of this plugin's periodic terms (if it has any)."""
+        return 1
 
     def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
         """Numbers handed to this plugin's terms at run time, as a tuple of floats."""

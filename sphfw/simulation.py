@@ -8,13 +8,12 @@ from typing import Any
 import numpy as np
 
 from . import geometry
-from .assembly import CompiledScheme, load_scheme, scheme_fields
+from .assembly import CompiledScheme, PassPlan, load_scheme, scheme_fields
 from .config import ResolvedConfig
 from .errors import ConfigError, InstabilityError
 from .neighbours import NeighbourList, build_cells, build_neighbour_list, is_valid
 from .particles import FLUID, OUTSIDE, State, make_particles
 from .plugin import (
-    CORE_FIELDS,
     OPTIONAL_FIELD_START,
     EOSPlugin,
     InitialConditionPlugin,
@@ -93,8 +92,9 @@ def build_particles(cfg: ResolvedConfig, ctx: SceneContext) -> dict[str, np.ndar
     _check_fluid_placement(cfg, fluid)
     _check_domain(cfg, ctx, np.concatenate([fluid, walls]))
     fields = make_particles(fluid, walls, geometry.particle_mass(scene.rho0, scene.dx, dim), scene.rho0, ctx.h)
-    for name in scheme_fields(cfg.plugins)[len(CORE_FIELDS):]:
-        fields[name] = np.full(len(fields["x"]), OPTIONAL_FIELD_START[name])
+    for name, shape in scheme_fields(cfg.plugins, dim).items():
+        if name not in fields:
+            fields[name] = np.full((len(fields["x"]), *shape), OPTIONAL_FIELD_START.get(name, 0.0))
     g = float(np.linalg.norm(ctx.gravity))
     if scene.hydrostatic_start and g > 0:
         fields["rho"][:] = hydrostatic_density(cfg, ctx, fields["x"])
@@ -219,7 +219,10 @@ class Evaluator:
     period: np.ndarray
     params: list[tuple[float, ...]]
     gravity: tuple[float, ...]
+    intervals: dict[str, int] = field(default_factory=dict)
+    """Family -> steps between two runs of its periodic passes."""
     scratch: dict[str, np.ndarray] = field(default_factory=dict)
+    """Where sum passes write their fields until every particle is done (one array per field)."""
     neighbours: NeighbourList | None = None
     rebuilds: int = 0
 
@@ -245,19 +248,32 @@ class Evaluator:
         common: list[Any] = [fields[name] for name in self.scheme.source.fields]
         return common + [nl.start, nl.index, self.period, self.kernel_sigma, *self.params]
 
+    def run_passes(self, passes: list[PassPlan], fields: dict[str, np.ndarray], common: list[Any]) -> None:
+        """Call sum and particle passes in order; a sum pass's fields change once it is done."""
+        for plan in passes:
+            compiled = getattr(self.scheme.module, plan.name)
+            if plan.kind == "particle":
+                compiled(*common)
+                continue
+            outputs = [self.scratch.setdefault(t, np.empty_like(fields[t])) for t in plan.targets]
+            compiled(*common, *outputs)
+            for target, new in zip(plan.targets, outputs):
+                np.copyto(fields[target], new)
+
     def __call__(self, state: State) -> None:
         f = state.fields
-        nl = self.neighbour_list(f)
-        common = self.pass_arguments(f, nl)
-        module = self.scheme.module
-        if self.scheme.has_sum_pass:
-            outputs = [self.scratch[t] for t in self.scheme.source.sum_targets]
-            module.sum_pass(*common, *outputs)
-            for target, new in zip(self.scheme.source.sum_targets, outputs):
-                np.copyto(f[target], new)
-        module.particle_pass(*common)
+        common = self.pass_arguments(f, self.neighbour_list(f))
+        *passes, force = self.scheme.source.passes
+        self.run_passes(passes, f, common)
         r = state.rates
-        module.force_pass(*common, self.gravity, r["dv"], *(r[t] for t in self.scheme.source.force_targets), r["nn"], r["rmin"])
+        getattr(self.scheme.module, force.name)(*common, self.gravity, r["dv"], *(r[t] for t in force.targets), r["nn"], r["rmin"])
+
+    def run_periodic(self, state: State) -> None:
+        """Run the periodic passes due after ``state.step`` steps (a density filter every N steps)."""
+        for family, passes in self.scheme.source.periodic.items():
+            if state.step % self.intervals[family] == 0:
+                f = state.fields
+                self.run_passes(passes, f, self.pass_arguments(f, self.neighbour_list(f)))
 
 
 def prepare(cfg: ResolvedConfig) -> tuple[State, Evaluator, SceneContext]:
@@ -283,7 +299,7 @@ def prepare(cfg: ResolvedConfig) -> tuple[State, Evaluator, SceneContext]:
         period,
         params,
         ctx.gravity,
-        {t: np.empty(n) for t in scheme.source.sum_targets},
+        {family: plugins[family].interval_steps() for family in scheme.source.periodic},
     )
     rates: dict[str, np.ndarray] = {"dv": np.zeros((n, dim)), "nn": np.zeros(n, dtype=np.int64), "rmin": np.zeros(n)}
     rates.update({t: np.zeros(n) for t in scheme.source.force_targets})
@@ -405,6 +421,7 @@ class Simulation:
         self.state.step += 1
         check_health(self.state)
         self._apply_domain()
+        self.evaluate.run_periodic(self.state)
         self.refresh()
         self._check_time_step()
         return dt

@@ -70,8 +70,9 @@ import sphfw
 from sphfw.simulation import Simulation
 sim = Simulation.from_config(sphfw.load_config(sys.argv[1]))
 mod = sim.evaluate.scheme.module
-print(sum(len(getattr(mod, name).stats.cache_misses) for name in ("particle_pass", "force_pass")),
-      sum(sum(getattr(mod, name).stats.cache_hits.values()) for name in ("particle_pass", "force_pass")))
+names = [plan.name for plan in sim.evaluate.scheme.source.passes]
+print(sum(len(getattr(mod, name).stats.cache_misses) for name in names),
+      sum(sum(getattr(mod, name).stats.cache_hits.values()) for name in names))
 """
 
 
