@@ -22,9 +22,9 @@ from __future__ import annotations
 import hashlib
 import importlib.util
 import inspect
+import itertools
 import os
 import sys
-import itertools
 import textwrap
 from dataclasses import dataclass, field
 from pathlib import Path
