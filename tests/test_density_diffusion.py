@@ -1,4 +1,4 @@
-"""Density diffusion (Molteni & Colagrossi 2009, Fourtakas et al. 2019) and the pressure-sum
+"""Density diffusion (Molteni & Colagrossi 2009, Antuono et al. 2010, Fourtakas et al. 2019) and the pressure-sum
 momentum form (Colagrossi & Landrini 2003).
 
 The diffusion part of a density rate is the difference between ``state.rates["drho"]`` with and
@@ -23,7 +23,7 @@ from sphfw.registry import get_registry
 
 DIFFUSION = [name for name in get_registry().names("density_diffusion") if name != "none"]
 
-HYDROSTATIC_EXACT = {"fourtakas": True, "molteni_colagrossi": False}
+HYDROSTATIC_EXACT = {"antuono": True, "fourtakas": True, "molteni_colagrossi": False}
 """Whether the term vanishes for the exact hydrostatic density of the linear EOS."""
 
 
@@ -193,7 +193,7 @@ def tank(tmp_path_factory):  # type: ignore[no-untyped-def]
     return get
 
 
-PROFILE_FROM_BAND = {"fourtakas": 0, "molteni_colagrossi": 1}
+PROFILE_FROM_BAND = {"antuono": 0, "fourtakas": 0, "molteni_colagrossi": 1}
 """First band (of 2 dx, from the floor) where the time-averaged pressure is within 2 %."""
 
 
@@ -205,7 +205,8 @@ def test_hydrostatic_tank_with_diffusion(name: str, tank) -> None:  # type: igno
     run, plain = tank(name), tank("none")
     error = run["error"]
     # Measured (dx = 0.05 m, t = 1.8-2.0 s), largest |error| over the bands: none 1.22 %,
-    # fourtakas 1.27 %; molteni_colagrossi 6.0 % low in the bottom band, 1.85 % above it.
+    # fourtakas 1.27 %, antuono 1.23 %; molteni_colagrossi 6.0 % low in the bottom band, 1.85 %
+    # above it.
     start = PROFILE_FROM_BAND[name]
     assert np.abs(error[start:]).max() < 0.02, error
     if start > 0:
@@ -214,8 +215,8 @@ def test_hydrostatic_tank_with_diffusion(name: str, tank) -> None:  # type: igno
         # pressure settles low by O(h / H) (6.0 % here).
         assert error[:start].max() < -0.02, error
     # Pressure noise along the mid-depth row at t = 2 s: measured std of p - rho g (H - z)
-    # 2.14 Pa without diffusion, 0.09 Pa (ratio 0.04) with fourtakas, 0.88 Pa (0.41) with
-    # molteni_colagrossi.
+    # 2.14 Pa without diffusion, 0.09 Pa (ratio 0.04) with fourtakas, 0.13 Pa (0.06) with antuono,
+    # 0.88 Pa (0.41) with molteni_colagrossi.
     assert run["noise"] < 0.6 * plain["noise"], (run["noise"], plain["noise"])
 
 

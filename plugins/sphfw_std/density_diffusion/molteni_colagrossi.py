@@ -3,8 +3,8 @@
 D rho_i / Dt += delta h_ij c0 sum_j psi_ij . grad_i W_ij V_j,
 psi_ij = 2 (rho_j - rho_i) x_ji / |x_ji|^2, V_j = m_j / rho_j, x_ji = x_j - x_i,
 
-added to the continuity density rate (eq 16). Since grad_i W_ij = (dW/dr / r) x_ij points from j
-to i for a decreasing kernel, x_ji . grad_i W_ij = -r dW/dr > 0: rho_i grows towards a denser
+added to the continuity density rate (eq 16). Since grad_i W_ij = (dW/dr / r) x_ij points from i
+to j for a decreasing kernel, x_ji . grad_i W_ij = -r dW/dr > 0: rho_i grows towards a denser
 neighbour, and the sum is a discrete Laplacian of rho times delta h c0 (a diffusion). delta is
 dimensionless (0.1 is the usual value); c0 is the EOS reference sound speed of the scene, h_ij the
 pair mean. The sum over pairs of V_i D_i vanishes (the pair summand is antisymmetric in i and j),
@@ -28,10 +28,11 @@ from typing import ClassVar
 from numba import njit
 from pydantic import Field
 
-from sphfw.errors import ConfigError
 from sphfw.particles import FLUID
 from sphfw.plugin import DensityDiffusionPlugin, Parameters, Plugin, SceneContext, Term
 from sphfw.vector import dot
+
+from .._density_rate import check_density_rate
 
 
 @njit(inline="always")
@@ -48,27 +49,6 @@ class DensityDiffusionParameters(Parameters):
     delta: float = Field(0.1, ge=0.0, le=1.0, description="dimensionless diffusion coefficient (0.1 usual)")
 
 
-def check_density_rate(plugins: dict[str, Plugin], family: str, name: str) -> None:
-    """Raise ConfigError unless the chosen density plugin evolves rho through a force-stage rate
-    ``drho``, the accumulator a density-diffusion term adds to."""
-    density = plugins.get("density")
-    terms = density.terms() if density is not None else []
-    if not any(t.stage == "force" and t.rate_of == "rho" and t.target == "drho" for t in terms):
-        chosen = _registered_name("density", type(density)) if density is not None else "none"
-        raise ConfigError(
-            f"physics.{family}: {name} adds to the density rate and needs density: continuity "
-            f"(a density plugin whose force term has rate_of rho); density: {chosen} has no density rate"
-        )
-
-
-def _registered_name(family: str, cls: type) -> str:
-    """The name a plugin class is registered under (its class name if it is not registered)."""
-    from sphfw.registry import get_registry
-
-    found = get_registry().plugins.get(family, {})
-    return next((name for name, info in found.items() if info.cls is cls), cls.__name__)
-
-
 class MolteniColagrossi(DensityDiffusionPlugin):
     __doc__ = __doc__
     Parameters = DensityDiffusionParameters
@@ -81,4 +61,4 @@ class MolteniColagrossi(DensityDiffusionPlugin):
         return (float(self.params.delta), float(ctx.sound_speed))  # type: ignore[attr-defined]
 
     def check_plugins(self, plugins: dict[str, Plugin]) -> None:
-        check_density_rate(plugins, self.family, self.name)
+        check_density_rate(plugins, self.family, self.name, "adds to the density rate")
