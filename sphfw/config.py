@@ -25,6 +25,7 @@ DEFAULT_PLUGINS: dict[str, str] = {
     "kernel": "cubic_spline",
     "density": "continuity",
     "density_diffusion": "none",
+    "density_reinitialisation": "none",
     "smoothing_length": "constant",
     "eos": "tait",
     "energy": "none",

@@ -291,6 +291,16 @@ class DensityDiffusionPlugin(Plugin):
     family = "density_diffusion"
 
 
+class DensityReinitialisationPlugin(Plugin):
+    """Periodic re-initialisation of an evolved density: ``schedule="periodic"`` terms that
+    overwrite ``rho`` every ``interval_steps()`` steps (a Shepard or MLS filter); ``none`` never."""
+
+    family = "density_reinitialisation"
+
+    def interval_steps(self) -> int:
+        return int(getattr(self.params, "every", 1))
+
+
 class EnergyPlugin(Plugin):
     """The energy equation: ``none`` (no ``e`` field) or terms with ``rate_of="e"``."""
 

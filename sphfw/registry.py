@@ -19,6 +19,7 @@ FAMILIES: dict[str, str] = {
     "kernel": "smoothing kernel W(r, h)",
     "density": "density formulation (summation or continuity)",
     "density_diffusion": "diffusive term of the continuity density rate",
+    "density_reinitialisation": "periodic filter of the continuity density (every N steps)",
     "smoothing_length": "evolution of the smoothing length h",
     "eos": "equation of state p(rho) or p(rho, e)",
     "energy": "energy equation",

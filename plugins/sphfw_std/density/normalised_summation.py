@@ -4,10 +4,11 @@ Eng. 46, 231-252, the CSPM density):
 rho_i = sum_j m_j W_ij / sum_j (m_j / rho_j) W_ij,
 
 evaluated in two neighbour passes: rho*_i = sum_j m_j W_ij (eq 14), then the Shepard sum
-S_i = sum_j (m_j / rho*_j) W_ij, and rho_i = rho*_i / S_i. Dividing by S_i removes the error
-common to both sums, so a density field that is constant over the stencil is reproduced exactly,
-whatever the particle disorder; near a free surface it only partly repairs the truncated kernel
-(S_i < 1 but rho*_j also falls towards the surface).
+S_i = sum_j (m_j / rho*_j) W_ij, and rho_i = rho*_i / S_i (the Shepard filter applied to rho*).
+Where rho* is uniform over the stencil, S_i = 1 and rho = rho*. Near a free surface S_i < 1 and
+the truncated kernel sum is partly repaired: only partly, because rho*_j falls towards the surface
+too (top particle row of the hydrostatic tank at dx = 0.05 m: 758 kg/m^3 with eq 14, 825 with
+eq 15, for 1000).
 
 The neighbour volumes m_j / rho*_j come from this evaluation's positions, so the density is a
 function of the positions, as for eq 14. Taking rho_j from the previous step instead (a lagged
