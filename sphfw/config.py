@@ -31,6 +31,7 @@ DEFAULT_PLUGINS: dict[str, str] = {
     "energy": "none",
     "heat_conduction": "none",
     "pressure_gradient": "symmetric",
+    "tensile_correction": "none",
     "viscosity": "monaghan_artificial",
     "boundary": "dynamic_particles",
     "integrator": "symplectic",

@@ -146,6 +146,8 @@ class SceneContext:
     """Length of the periodic domain along each axis, 0 where the axis is not periodic."""
     block_states: tuple[tuple[float, float | None], ...] = ()
     """(density, pressure or None) of each fluid block as the config gives them."""
+    kernel_at_dx: float = 0.0
+    """W(dx, h) of the chosen kernel: its value at the initial particle spacing."""
 
 
 class Plugin:
@@ -299,6 +301,12 @@ class DensityReinitialisationPlugin(Plugin):
 
     def interval_steps(self) -> int:
         return int(getattr(self.params, "every", 1))
+
+
+class TensileCorrectionPlugin(Plugin):
+    """A correction against the tensile instability: ``force`` terms on ``dv``; ``none`` adds nothing."""
+
+    family = "tensile_correction"
 
 
 class EnergyPlugin(Plugin):

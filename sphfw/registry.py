@@ -25,6 +25,7 @@ FAMILIES: dict[str, str] = {
     "energy": "energy equation",
     "heat_conduction": "heat conduction term of the energy equation",
     "pressure_gradient": "discrete pressure-gradient term of the momentum equation",
+    "tensile_correction": "correction against the tensile instability",
     "viscosity": "viscosity model",
     "boundary": "wall treatment",
     "integrator": "time integrator",

@@ -40,9 +40,11 @@ def scene_context(cfg: ResolvedConfig) -> SceneContext:
     g_norm = float(np.linalg.norm(gravity))
     axis = int(np.argmax(np.abs(gravity))) if g_norm > 0 else dim - 1
     height = max(b.box.upper[axis] - b.box.lower[axis] for b in scene.fluid)
-    ctx = SceneContext(dim, scene.dx, kernel.h_factor * scene.dx, scene.rho0, gravity, float(height),
+    h = kernel.h_factor * scene.dx
+    ctx = SceneContext(dim, scene.dx, h, scene.rho0, gravity, float(height),
                        period=periodic_lengths(cfg),
-                       block_states=tuple((b.density or scene.rho0, b.pressure) for b in scene.fluid))
+                       block_states=tuple((b.density or scene.rho0, b.pressure) for b in scene.fluid),
+                       kernel_at_dx=kernel.normalisation(dim) / h**dim * kernel.shape(scene.dx / h, dim))
     eos = cfg.plugins["eos"]
     assert isinstance(eos, EOSPlugin)
     ctx.sound_speed = eos.sound_speed(ctx)

@@ -1,0 +1,53 @@
+"""Monaghan (2000) artificial pressure against the tensile instability.
+
+A periodic block at rest under uniform tension (linear EOS, background pressure -5000 Pa, i.e.
+p = -0.05 rho0 c0^2), its lattice shaken by 2 % of dx. Without a correction the attraction
+between particles in tension pairs them up (measured over the test's 300 steps: the closest pair
+at 0.03 dx); with the artificial pressure the closest pair stays at 0.79 dx over those steps and
+above 0.39 dx over 1500 (measured separately). The bounds, 0.15 dx and 0.3 dx, sit between the
+two with room for the random start.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from helpers import run_steps, simulation
+
+DX = 0.05
+
+
+def block_in_tension(correction: str) -> dict:
+    return {
+        "scene": {"dimension": 2, "dx": DX, "gravity": None,
+                  "fluid": [{"box": {"lower": [0.0, 0.0], "upper": [1.0, 1.0]}}],
+                  "domain": {"lower": [0.0, 0.0], "upper": [1.0, 1.0], "periodic": [True, True]}},
+        "physics": {"density": "continuity", "eos": {"name": "linear", "c0": 10.0, "background_pressure": -5000.0},
+                    "tensile_correction": correction},
+        "run": {"t_end": 10.0, "progress": False},
+        "output": {"every": 10.0},
+    }
+
+
+def closest_pair_over(correction: str, steps: int) -> tuple[float, np.ndarray]:
+    sim = simulation(block_in_tension(correction))
+    f = sim.state.fields
+    f["x"] += np.random.default_rng(2).uniform(-0.02, 0.02, f["x"].shape) * DX
+    sim.evaluate.neighbours = None
+    sim.refresh()
+    momentum0 = (f["m"][:, None] * f["v"]).sum(axis=0)
+    closest = np.inf
+    for _ in range(steps // 50):
+        run_steps(sim, 50)
+        closest = min(closest, float(sim.state.rates["rmin"].min()) / DX)
+    momentum = (f["m"][:, None] * f["v"]).sum(axis=0) - momentum0
+    return closest, momentum / (f["m"][:, None] * np.abs(f["v"])).sum()
+
+
+@pytest.mark.parametrize("correction, paired", [("none", True), ("monaghan_artificial_pressure", False)])
+def test_artificial_pressure_prevents_pairing_under_tension(correction: str, paired: bool) -> None:
+    closest, momentum = closest_pair_over(correction, 300)
+    if paired:
+        assert closest < 0.15, closest
+    else:
+        assert closest > 0.3, closest
+    assert np.all(np.abs(momentum) < 1e-10)  # the pair force is antisymmetric
