@@ -53,39 +53,69 @@ def _scaled(a, s):  # type: ignore[no-untyped-def]
     return None
 
 
+@njit(inline="always")
+def _padded(a, b, n, r, c):  # type: ignore[no-untyped-def]
+    """Entry (r, c) of a embedded in the 4 x 4 identity (c == 4: entry r of b, padded with 0)."""
+    if c == 4:
+        return b[r] if r < n else 0.0
+    if r < n and c < n:
+        return a[r, c]
+    return 1.0 if r == c else 0.0
+
+
+@njit(inline="always")
+def _det4(m00, m01, m02, m03, m10, m11, m12, m13, m20, m21, m22, m23, m30, m31, m32, m33):  # type: ignore[no-untyped-def]
+    """Determinant of a 4 x 4 matrix by the Laplace expansion over the 2 x 2 minors of its
+    first two and last two rows."""
+    s0 = m00 * m11 - m10 * m01
+    s1 = m00 * m12 - m10 * m02
+    s2 = m00 * m13 - m10 * m03
+    s3 = m01 * m12 - m11 * m02
+    s4 = m01 * m13 - m11 * m03
+    s5 = m02 * m13 - m12 * m03
+    c5 = m22 * m33 - m32 * m23
+    c4 = m21 * m33 - m31 * m23
+    c3 = m21 * m32 - m31 * m22
+    c2 = m20 * m33 - m30 * m23
+    c1 = m20 * m32 - m30 * m22
+    c0 = m20 * m31 - m30 * m21
+    return s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0
+
+
+@njit(inline="always")
+def _det_with_column(a, b, n, k):  # type: ignore[no-untyped-def]
+    """det of the padded 4 x 4 matrix with column k replaced by b (k = 4: none replaced)."""
+    c0, c1, c2, c3 = (4 if k == 0 else 0), (4 if k == 1 else 1), (4 if k == 2 else 2), (4 if k == 3 else 3)
+    return _det4(
+        _padded(a, b, n, 0, c0), _padded(a, b, n, 0, c1), _padded(a, b, n, 0, c2), _padded(a, b, n, 0, c3),
+        _padded(a, b, n, 1, c0), _padded(a, b, n, 1, c1), _padded(a, b, n, 1, c2), _padded(a, b, n, 1, c3),
+        _padded(a, b, n, 2, c0), _padded(a, b, n, 2, c1), _padded(a, b, n, 2, c2), _padded(a, b, n, 2, c3),
+        _padded(a, b, n, 3, c0), _padded(a, b, n, 3, c1), _padded(a, b, n, 3, c2), _padded(a, b, n, 3, c3),
+    )
+
+
 @njit
 def solve_small(a, b, tolerance):  # type: ignore[no-untyped-def]
-    """(ok, x) with a x = b, by Gaussian elimination with partial pivoting (a is n x n, small).
+    """(ok, x) with a x = b for an n x n matrix a, n <= 4, by Cramer's rule; x is a 4-tuple,
+    zero beyond n, and nothing is allocated (a particle pass calls it for every particle).
 
-    ``ok`` is False, and x is b unchanged, when a pivot falls below ``tolerance`` times the
-    largest |a_kl|: the matrix is singular or nearly so (e.g. a kernel moment matrix of a
-    particle whose neighbours lie on one line). ``a`` and ``b`` are not modified.
+    ``ok`` is False, and x is b (padded), when |det a| falls below ``tolerance`` times the
+    product of the row norms (Hadamard's bound, so the test does not depend on the rows' units):
+    the matrix is singular or nearly so, e.g. a kernel moment matrix of a particle whose
+    neighbours lie on one line. For the well-conditioned moment matrices of SPH (det / bound
+    near 1) Cramer's rule is as accurate as elimination.
     """
     n = b.shape[0]
-    m = a.copy()
-    x = b.copy()
-    scale = np.max(np.abs(m))
-    if not scale > 0.0:
-        return False, b.copy()
-    for col in range(n):
-        pivot = col
-        for row in range(col + 1, n):
-            if abs(m[row, col]) > abs(m[pivot, col]):
-                pivot = row
-        if abs(m[pivot, col]) < tolerance * scale:
-            return False, b.copy()
-        if pivot != col:
-            for k in range(n):
-                m[col, k], m[pivot, k] = m[pivot, k], m[col, k]
-            x[col], x[pivot] = x[pivot], x[col]
-        for row in range(col + 1, n):
-            factor = m[row, col] / m[col, col]
-            for k in range(col, n):
-                m[row, k] -= factor * m[col, k]
-            x[row] -= factor * x[col]
-    for row in range(n - 1, -1, -1):
-        s = x[row]
-        for k in range(row + 1, n):
-            s -= m[row, k] * x[k]
-        x[row] = s / m[row, row]
+    bound = 1.0
+    for r in range(n):
+        norm2 = 0.0
+        for c in range(n):
+            norm2 += a[r, c] * a[r, c]
+        bound *= np.sqrt(norm2)
+    det = _det_with_column(a, b, n, 4)
+    padded_b = (_padded(a, b, n, 0, 4), _padded(a, b, n, 1, 4), _padded(a, b, n, 2, 4), _padded(a, b, n, 3, 4))
+    if not abs(det) > tolerance * bound:
+        return False, padded_b
+    x = (_det_with_column(a, b, n, 0) / det, _det_with_column(a, b, n, 1) / det,
+         _det_with_column(a, b, n, 2) / det, _det_with_column(a, b, n, 3) / det)
     return True, x

@@ -15,8 +15,8 @@ antisymmetric in i and j, so sum_i V_i D_i = 0: the volume integral of rho is ke
 
 Two passes come before the force pass: a neighbour pass summing the matrix and the raw gradient,
 and a particle pass solving for <grad rho>^L. Where the matrix is nearly singular (a particle
-whose fluid neighbours lie on one line, a pivot below 1e-3 of its largest entry) the raw gradient
-is used. As for ``molteni_colagrossi``, only fluid-fluid pairs count, in the gradient and in the
+whose fluid neighbours lie on one line: |det| below 1e-3 of the product of its row norms) the
+raw gradient is used. As for ``molteni_colagrossi``, only fluid-fluid pairs count, in the gradient and in the
 diffusion. delta is dimensionless (0.1 usual), c0 the EOS reference sound speed, h_ij the pair
 mean. Needs ``density: continuity``.
 """
@@ -32,8 +32,8 @@ from sphfw.vector import dot, outer, scaled, solve_small
 
 from .molteni_colagrossi import MolteniColagrossi
 
-SINGULAR_PIVOT = 1e-3
-"""Relative pivot below which the renormalisation matrix counts as singular."""
+SINGULAR = 1e-3
+"""|det| / (product of the row norms) below which the renormalisation matrix counts as singular."""
 
 
 @njit(inline="always")
@@ -51,8 +51,8 @@ def raw_gradient(i, j, r, w, xij, vij, gradw, rho, m, kind, params):  # type: ig
 
 @njit
 def renormalised_gradient(i, density_moments, density_raw_gradient, params):  # type: ignore[no-untyped-def]
-    ok, gradient = solve_small(density_moments[i], density_raw_gradient[i], SINGULAR_PIVOT)
-    return (gradient,)
+    ok, gradient = solve_small(density_moments[i], density_raw_gradient[i], SINGULAR)
+    return (gradient,)  # a 4-tuple, zero beyond the dimension
 
 
 @njit(inline="always")

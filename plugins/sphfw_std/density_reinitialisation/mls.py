@@ -8,10 +8,9 @@ over fluid neighbours, for fluid particles, with V_j = m_j / rho_j from the curr
 density. The corrected kernel reproduces constant and linear fields exactly, also at a free
 surface or a wall where the stencil is truncated, so a hydrostatic density profile survives the
 filter while the noise is removed (the Shepard filter, zeroth order, bends the gradient there).
-Where A_i is nearly singular (a pivot below 1e-3 of its largest entry: neighbours on one line)
-the particle falls back to the Shepard filter. The code uses a_ij = (1, x_ij / h_i), the same
-kernel in better-scaled unknowns (beta_i h_i), so that the pivot test compares numbers of order
-one. Wall particles keep their density. Needs
+Where A_i is nearly singular (|det| below 1e-3 of the product of its row norms: neighbours on
+one line) the particle falls back to the Shepard filter. The code uses a_ij = (1, x_ij / h_i), the same
+kernel in better-scaled unknowns (beta_i h_i), so that A_i's entries are of order one. Wall particles keep their density. Needs
 ``density: continuity``; ``every`` is the number of steps between two re-initialisations.
 """
 from __future__ import annotations
@@ -26,8 +25,10 @@ from sphfw.vector import outer, scaled, solve_small
 from .._density_rate import check_density_rate
 from .shepard import ReinitialisationParameters
 
-SINGULAR_PIVOT = 1e-3
-"""Relative pivot below which the moment matrix counts as singular."""
+SINGULAR = 1e-3
+"""|det| / (product of the row norms) below which the moment matrix counts as singular."""
+FIRST_UNIT = np.array([1.0, 0.0, 0.0, 0.0])
+"""(1, 0, ..., 0); numba freezes a global array into the compiled code, so slicing it allocates nothing."""
 
 
 @njit(inline="always")
@@ -38,11 +39,10 @@ def moments(i, j, r, w, xij, vij, gradw, rho, m, h, kind, params):  # type: igno
 
 @njit
 def coefficients(i, mls_moments, params):  # type: ignore[no-untyped-def]
-    unit = np.zeros(mls_moments.shape[1])
-    unit[0] = 1.0
-    ok, beta = solve_small(mls_moments[i], unit, SINGULAR_PIVOT)
+    ok, beta = solve_small(mls_moments[i], FIRST_UNIT[: mls_moments.shape[1]], SINGULAR)
     if not ok:  # Shepard: W / sum_j V_j W_ij, the (0, 0) moment
-        beta = unit / mls_moments[i, 0, 0] if mls_moments[i, 0, 0] > 0.0 else unit
+        volume = mls_moments[i, 0, 0]
+        beta = (1.0 / volume if volume > 0.0 else 1.0, 0.0, 0.0, 0.0)
     return (beta,)
 
 
