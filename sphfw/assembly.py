@@ -292,13 +292,23 @@ def _pair_block(terms: list[_BoundTerm], shape: LoopShape, i_may_be_wall: bool) 
     momentum = [bt for bt in terms if bt.term.target == "dv"]
     if not momentum:
         return lines
-    acceleration = [f"pair_a{k}, pair_b{k}, pair_c{k} = {_term_call(bt)}" for k, bt in enumerate(momentum)]
-    for coef in "abc":
-        acceleration.append(f"{coef}_sum = " + " + ".join(f"pair_{coef}{k}" for k in range(len(momentum))))
-    acceleration += [f"acc_dv{d} += a_sum * gradw[{d}] + b_sum * xij[{d}] + c_sum * vij[{d}]" for d in range(shape.dim)]
+    acceleration = _momentum_lines([bt for bt in momentum if bt.term.dv_form == "coefficients"], shape.dim)
+    for k, bt in enumerate(bt for bt in momentum if bt.term.dv_form == "vector"):
+        acceleration.append(f"pair_vector{k} = {_term_call(bt)}")
+        acceleration += [f"acc_dv{d} += pair_vector{k}[{d}]" for d in range(shape.dim)]
     if i_may_be_wall:  # walls do not move: skip their acceleration
         return lines + ["if i_moves:"] + ["    " + line for line in acceleration]
     return lines + acceleration
+
+
+def _momentum_lines(terms: list[_BoundTerm], dim: int) -> list[str]:
+    """dv_i += a gradw + b xij + c vij with the coefficients of all terms added first."""
+    if not terms:
+        return []
+    lines = [f"pair_a{k}, pair_b{k}, pair_c{k} = {_term_call(bt)}" for k, bt in enumerate(terms)]
+    for coef in "abc":
+        lines.append(f"{coef}_sum = " + " + ".join(f"pair_{coef}{k}" for k in range(len(terms))))
+    return lines + [f"acc_dv{d} += a_sum * gradw[{d}] + b_sum * xij[{d}] + c_sum * vij[{d}]" for d in range(dim)]
 
 
 def _guarded_body(terms: list[_BoundTerm], shape: LoopShape) -> list[str]:

@@ -74,6 +74,10 @@ class Tank(Strict):
     inner: Box = Field(description="the region the walls enclose (m)")
     layers: int = Field(3, ge=1, le=10, description="rows of boundary particles")
     open: list[Side] = Field(default_factory=lambda: ["top"], description="sides without a wall")
+    velocity: Optional[list[float]] = Field(
+        None, description="velocity of the wall (m/s), e.g. a lid or a moving plate: its particles carry it "
+        "into the pair terms (no-slip viscosity) but keep their positions; default at rest"
+    )
 
 
 class Domain(Strict):

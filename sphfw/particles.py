@@ -42,9 +42,11 @@ class State:
         return int(self.fields["x"].shape[1])
 
     def rate_of(self, name: str) -> np.ndarray:
-        """Time derivative of an evolved field: v for x, dv for v, the declared rate otherwise."""
+        """Time derivative of an evolved field: dv for v, the declared rate otherwise, and for x
+        the velocity of the fluid (walls keep their positions even where they carry a velocity,
+        as a lid does)."""
         if name == "x":
-            return self.fields["v"]
+            return np.where(self.fields["kind"][:, None] == FLUID, self.fields["v"], 0.0)
         return self.rates["dv" if name == "v" else self.rate_names[name]]
 
     def copy_evolved(self) -> dict[str, np.ndarray]:

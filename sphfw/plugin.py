@@ -14,7 +14,8 @@ parameters:
   ``vij = v_i - v_j`` and ``gradw = grad_i W_ij`` are tuples of length D, ``w = W_ij``.
   A scalar target (``rho``, ``drho``, ``vsig``) receives a float, summed or max-reduced
   over neighbours (a max reduction is for non-negative values: 0 without neighbours); the vector target ``dv`` receives ``(a, b, c)`` meaning
-  ``dv_i += a gradw + b xij + c vij``, the form every pair force of the catalogue so far has.
+  ``dv_i += a gradw + b xij + c vij``, the form of every central pair force; a term declaring
+  ``dv_form="vector"`` returns the D-tuple to add instead (a stress tensor times gradw).
   A ``sum`` term may target a plugin's vector or matrix field (:class:`FieldSpec`): it then
   returns a tuple of the field's components, flattened in C order.
 * ``stage="particle"``: ``f(i, *reads, params)`` returns one value per name in ``writes`` (a
@@ -41,6 +42,7 @@ Stage = Literal["sum", "particle", "force"]
 Schedule = Literal["evaluation", "periodic"]
 Pairs = Literal["interior", "fluid_wall"]
 Reduction = Literal["sum", "max"]
+MomentumForm = Literal["coefficients", "vector"]
 
 CORE_FIELDS = ("x", "v", "rho", "p", "c", "m", "h", "kind")
 """Per-particle arrays every scheme has. ``kind`` is 0 for fluid, 1 for boundary, 2 outside."""
@@ -102,6 +104,11 @@ class Term:
     requires: tuple[str, ...] = ()
     """Optional fields this term needs that it does not itself bring: the term is part of the
     scheme only when another chosen plugin allocates them (e.g. viscous heating needs ``e``)."""
+    dv_form: MomentumForm = "coefficients"
+    """For a ``dv`` term: ``"coefficients"`` returns (a, b, c), dv_i += a gradw + b xij + c vij (the
+    form of every central pair force, added up before one update); ``"vector"`` returns the
+    tuple to add, of at least D entries (a stress tensor contracted with gradw; entries beyond D are
+    ignored, so one padded 3-tuple serves every dimension)."""
     schedule: Schedule = "evaluation"
     """``"evaluation"``: part of every right-hand-side evaluation; ``"periodic"``: run every
     ``interval_steps()`` steps of the plugin, between two steps (``sum`` and ``particle`` only)."""
@@ -116,6 +123,8 @@ class Term:
             raise ValueError(f"sum term {self.func} cannot target {self.target!r}")
         if self.rate_of and (self.stage != "force" or self.target == "dv"):
             raise ValueError(f"term {self.func}: rate_of needs a scalar force-stage target")
+        if self.dv_form == "vector" and self.target != "dv":
+            raise ValueError(f"term {self.func}: dv_form applies to dv terms only")
         if self.schedule == "periodic" and self.stage == "force":
             raise ValueError(f"term {self.func}: periodic terms are sum or particle terms")
         if any(f not in OPTIONAL_FIELDS for f in self.requires):

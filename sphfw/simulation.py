@@ -15,6 +15,7 @@ from .neighbours import NeighbourList, build_cells, build_neighbour_list, is_val
 from .particles import FLUID, OUTSIDE, State, make_particles
 from .plugin import (
     OPTIONAL_FIELD_START,
+    BoundaryPlugin,
     EOSPlugin,
     InitialConditionPlugin,
     IntegratorPlugin,
@@ -85,13 +86,13 @@ def build_particles(cfg: ResolvedConfig, ctx: SceneContext) -> dict[str, np.ndar
     empty = np.zeros((0, dim))
     blocks = [geometry.filled_box(b.box.lower, b.box.upper, b.dx or scene.dx) for b in scene.fluid]
     fluid = np.concatenate(blocks or [empty])
-    walls = np.concatenate(
-        [geometry.wall_layers(t.inner.lower, t.inner.upper, scene.dx, t.layers, t.open) for t in scene.walls] or [empty]
-    )
+    tanks = [geometry.wall_layers(t.inner.lower, t.inner.upper, scene.dx, t.layers, t.open) for t in scene.walls]
+    walls = np.concatenate(tanks or [empty])
     for k, points in enumerate(blocks):
         if len(points) == 0:
             raise ConfigError(f"{cfg.source}: scene.fluid.{k}: the box holds no particle at dx = {scene.fluid[k].dx or scene.dx}")
     _check_fluid_placement(cfg, fluid)
+    _warn_thin_walls(cfg, ctx)
     _check_domain(cfg, ctx, np.concatenate([fluid, walls]))
     fields = make_particles(fluid, walls, geometry.particle_mass(scene.rho0, scene.dx, dim), scene.rho0, ctx.h)
     for name, shape in scheme_fields(cfg.plugins, dim).items():
@@ -101,6 +102,7 @@ def build_particles(cfg: ResolvedConfig, ctx: SceneContext) -> dict[str, np.ndar
     if scene.hydrostatic_start and g > 0:
         fields["rho"][:] = hydrostatic_density(cfg, ctx, fields["x"])
     _set_block_states(cfg, ctx, fields, [len(points) for points in blocks])
+    _set_wall_velocities(cfg, fields, len(fluid), [len(points) for points in tanks])
     initial = cfg.plugins["initial_condition"]
     eos = cfg.plugins["eos"]
     assert isinstance(initial, InitialConditionPlugin) and isinstance(eos, EOSPlugin)
@@ -134,6 +136,15 @@ def _set_block_states(cfg: ResolvedConfig, ctx: SceneContext, fields: dict[str, 
             fields["v"][part] = block.velocity
 
 
+def _set_wall_velocities(cfg: ResolvedConfig, fields: dict[str, np.ndarray], first: int, sizes: list[int]) -> None:
+    """The prescribed velocity of each wall, given to its particles (they keep their positions)."""
+    start = first
+    for tank, size in zip(cfg.scene.walls, sizes):
+        if tank.velocity is not None:
+            fields["v"][start:start + size] = tank.velocity
+        start += size
+
+
 def _check_domain(cfg: ResolvedConfig, ctx: SceneContext, x: np.ndarray) -> None:
     """Every particle starts inside the domain; a periodic axis holds a whole number of
     particle spacings (no seam) and is long enough for minimum-image pairs."""
@@ -158,6 +169,21 @@ def _check_domain(cfg: ResolvedConfig, ctx: SceneContext, x: np.ndarray) -> None
         if length < reach:
             raise ConfigError(f"scene.domain: periodic axis {axis} is {length} m long, shorter than twice the "
                               f"neighbour search radius ({reach:.4g} m)")
+
+
+def _warn_thin_walls(cfg: ResolvedConfig, ctx: SceneContext) -> None:
+    """Walls whose particles enter the kernel sums should be as thick as the kernel support, or a
+    fluid particle next to them, most of all in a corner, sees a truncated wall and can get in.
+    (At exactly the support the outer layer adds nothing to the sums: it held the hydrostatic tank
+    with Wendland C2, but let a particle into a corner with quartic Lucy and normalised summation.)"""
+    kernel, boundary = cfg.plugins["kernel"], cfg.plugins["boundary"]
+    assert isinstance(kernel, KernelPlugin) and isinstance(boundary, BoundaryPlugin)
+    support = kernel.support * ctx.h
+    for k, tank in enumerate(cfg.scene.walls):
+        if boundary.walls_in_sums and tank.layers * cfg.scene.dx < support * (1 - 1e-9):
+            log.warning("%s: scene.walls.%d: %d layers (%.4g m) are thinner than the kernel support %.4g m; "
+                        "fluid may leak through the wall (use more than %d layers)", cfg.source, k, tank.layers,
+                        tank.layers * cfg.scene.dx, support, int(support / cfg.scene.dx + 1e-9))
 
 
 def _check_fluid_placement(cfg: ResolvedConfig, fluid: np.ndarray) -> None:

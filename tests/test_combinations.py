@@ -52,6 +52,11 @@ def test_combination_runs_the_tank_without_nan(kernel: str, density: str, smooth
                       smoothing_length=smoothing_length, eos=eos_without_tension(eos),
                       viscosity=viscosity, boundary=boundary, integrator=integrator,
                       neighbour_search=neighbour_search)
+    # Walls thicker than the kernel support (sphfw warns when they are thinner): with 3 layers,
+    # exactly the quartic Lucy support, normalised summation let a particle into the bottom-left
+    # corner within 150 steps (measured; 4 layers hold).
+    cls = REG.get("kernel", kernel).cls
+    data["scene"]["walls"][0]["layers"] = int(cls.support * cls.Parameters().h_factor + 1e-9) + 1
     sim = run_steps(simulation(data), 200)
     f = sim.state.fields
     for name in ("x", "v", "rho", "p", "h"):

@@ -37,8 +37,9 @@ def channel(across: int) -> dict:
     }
 
 
-def steady_error(across: int) -> float:
-    """Largest |u - u_exact| over the fluid at t = 0.6 s (six decay times L^2 / (pi^2 nu))."""
+def steady_error(across: int, norm: str = "max") -> float:
+    """Largest (``norm="max"``) or RMS (``"l2"``) |u - u_exact| over the fluid at t = 0.6 s (six
+    decay times L^2 / (pi^2 nu)), as a fraction of u_max."""
     sim = simulation(channel(across))
     while sim.state.time < 0.6 - 1e-12:
         sim.advance(t_stop=0.6)
@@ -50,7 +51,9 @@ def steady_error(across: int) -> float:
     exact = F / (2 * NU) * (y + 0.5 * dx) * (L + 0.5 * dx - y)
     # The flow stays parallel: measured 1.1e-5 of u_max across the channel (weak compressibility).
     assert np.abs(f["v"][fluid, 1]).max() < 1e-4 * F * width**2 / (8 * NU)
-    return float(np.abs(u - exact).max() / (F * width**2 / (8 * NU)))
+    deviation = np.abs(u - exact)
+    size = deviation.max() if norm == "max" else np.sqrt(np.mean(deviation**2))
+    return float(size / (F * width**2 / (8 * NU)))
 
 
 @pytest.mark.slow
@@ -60,3 +63,11 @@ def test_poiseuille_profile_converges_to_the_analytic_one() -> None:
     # doubles or halves u_max (errors of 50 % or more).
     assert fine < 0.02, fine
     assert fine < 0.7 * coarse, (coarse, fine)
+
+
+@pytest.mark.slow
+def test_poiseuille_l2_error_at_40_particles_across() -> None:
+    """Issue 5, acceptance 1: L2 error at most 2 % of u_max at steady state, 40 particles across."""
+    error = steady_error(40, norm="l2")
+    print(f"\nPoiseuille, 40 particles across: L2 error {100 * error:.3f} % of u_max")
+    assert error < 0.02, error

@@ -31,7 +31,8 @@ def shepard_volume(i, j, r, w, xij, vij, gradw, rho, m, params):  # type: ignore
 
 @njit(inline="always")
 def normalise(i, rho, shepard_sum, params):  # type: ignore[no-untyped-def]
-    return (rho[i] / shepard_sum[i],)
+    # S = 0 where the sums skipped the particle (walls that act through wall terms only)
+    return (rho[i] / shepard_sum[i] if shepard_sum[i] > 0.0 else rho[i],)
 
 
 class NormalisedSummation(DensityPlugin):

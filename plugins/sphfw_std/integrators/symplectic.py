@@ -23,7 +23,7 @@ class Symplectic(IntegratorPlugin):
             f[name][:] = start[name] + 0.5 * dt * state.rate_of(name)
         evaluate(state)
         f["v"][:] = start["v"] + dt * state.rates["dv"]
-        f["x"][:] += 0.5 * dt * f["v"]
+        f["x"][:] += 0.5 * dt * state.rate_of("x")
         for name in state.evolved:
             if name not in ("x", "v"):
                 f[name][:] = start[name] + dt * state.rate_of(name)

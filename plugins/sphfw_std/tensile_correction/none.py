@@ -1,4 +1,4 @@
-"""No tensile correction."""
+"""No tensile correction: particles in tension (p < 0) feel only the pressure gradient and may pair up."""
 from __future__ import annotations
 
 from sphfw.plugin import TensileCorrectionPlugin

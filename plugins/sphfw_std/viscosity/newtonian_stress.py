@@ -1,0 +1,117 @@
+"""Newtonian viscous stress, the review's full stress tensor (eq 12 and the viscous part of eq 17):
+
+(grad v)_i^ab = d v^b / d x^a = sum_j V_j (v_j^b - v_i^b) d W_ij / d x_i^a,  V_j = m_j / rho_j,
+tau_i^ab = mu_i (eps_i^ab),  eps^ab = (grad v)^ab + (grad v)^ba - (2/3) (div v) delta^ab  (eq 12),
+dv_i^a/dt += sum_j m_j (tau_i^ab / rho_i^2 + tau_j^ab / rho_j^2) d W_ij / d x_i^b  (eq 17),
+
+mu = rho nu. The velocity gradient is a neighbour pass before the force pass and the stress a
+particle pass; walls take part like fluid (dynamic boundary particles: their velocity, zero or a
+lid's, enters the gradient; their stress enters the sum), which gives no slip at the walls.
+The 2/3 is the review's (three-dimensional) trace factor; for the nearly incompressible flows this
+model is meant for, div v is small either way. The pair force is antisymmetric: momentum is kept.
+
+With an energy equation, the viscous heating is the conjugate of the momentum term (the viscous
+part of eq 18 in the symmetric form of Monaghan 1992, eq 3.6 with sigma for -p):
+de_i/dt += -1/2 sum_j m_j (tau_i^ab / rho_i^2 + tau_j^ab / rho_j^2) v_ij^a d W_ij / d x_i^b, so the
+work the stress does on the kinetic energy returns as heat exactly. nu enters the diffusive
+time-step condition.
+"""
+from __future__ import annotations
+
+from numba import njit
+from pydantic import Field
+
+from sphfw.particles import FLUID
+from sphfw.plugin import FieldSpec, Parameters, SceneContext, Term, ViscosityPlugin
+from sphfw.vector import outer, scaled
+
+
+@njit(inline="always")
+def velocity_gradient(i, j, r, w, xij, vij, gradw, rho, m, params):  # type: ignore[no-untyped-def]
+    # entry (a, b): gradw^a (v_j - v_i)^b V_j, with v_j - v_i = -v_ij
+    return scaled(outer(gradw, vij), -m[j] / rho[j])
+
+
+@njit(inline="always")
+def _strain_entry(grad, i, k, d):  # type: ignore[no-untyped-def]
+    """Entry k (flattened, row-major over d x d) of eps_i; 0 beyond d x d."""
+    if k >= d * d:
+        return 0.0
+    a, b = k // d, k % d
+    value = grad[i, a, b] + grad[i, b, a]
+    if a == b:
+        divergence = 0.0
+        for c in range(d):
+            divergence += grad[i, c, c]
+        value -= 2.0 / 3.0 * divergence
+    return value
+
+
+@njit
+def stress(i, rho, velocity_gradient, params):  # type: ignore[no-untyped-def]
+    mu = rho[i] * params[0]
+    d = velocity_gradient.shape[1]
+    g = velocity_gradient
+    tau = (mu * _strain_entry(g, i, 0, d), mu * _strain_entry(g, i, 1, d), mu * _strain_entry(g, i, 2, d),
+           mu * _strain_entry(g, i, 3, d), mu * _strain_entry(g, i, 4, d), mu * _strain_entry(g, i, 5, d),
+           mu * _strain_entry(g, i, 6, d), mu * _strain_entry(g, i, 7, d), mu * _strain_entry(g, i, 8, d))
+    return (tau,)  # 9 entries: enough for 3D, read up to d x d
+
+
+@njit(inline="always")
+def _row(tau, i, j, a, wi, wj, gradw):  # type: ignore[no-untyped-def]
+    """sum_b (tau_i^ab wi + tau_j^ab wj) gradw^b; 0 beyond the dimension."""
+    d = len(gradw)
+    if a >= d:
+        return 0.0
+    s = 0.0
+    for b in range(d):
+        s += (tau[i, a, b] * wi + tau[j, a, b] * wj) * gradw[b]
+    return s
+
+
+@njit(inline="always")
+def acceleration(i, j, r, w, xij, vij, gradw, rho, m, viscous_stress, params):  # type: ignore[no-untyped-def]
+    wi, wj = m[j] / (rho[i] * rho[i]), m[j] / (rho[j] * rho[j])
+    return (_row(viscous_stress, i, j, 0, wi, wj, gradw), _row(viscous_stress, i, j, 1, wi, wj, gradw),
+            _row(viscous_stress, i, j, 2, wi, wj, gradw))  # read up to the dimension
+
+
+@njit(inline="always")
+def heating(i, j, r, w, xij, vij, gradw, rho, m, kind, viscous_stress, params):  # type: ignore[no-untyped-def]
+    if kind[i] != FLUID:
+        return 0.0
+    wi, wj = m[j] / (rho[i] * rho[i]), m[j] / (rho[j] * rho[j])
+    work = 0.0
+    for a in range(len(vij)):
+        work += vij[a] * _row(viscous_stress, i, j, a, wi, wj, gradw)
+    return -0.5 * work
+
+
+class NewtonianStressParameters(Parameters):
+    nu: float = Field(1.0e-6, gt=0.0, description="kinematic viscosity (m^2/s); default water at 20 C")
+
+
+class NewtonianStress(ViscosityPlugin):
+    __doc__ = __doc__
+    Parameters = NewtonianStressParameters
+
+    def terms(self) -> list[Term]:
+        return [
+            Term(stage="sum", func=velocity_gradient, reads=("rho", "m"), target="velocity_gradient"),
+            Term(stage="particle", func=stress, reads=("rho", "velocity_gradient"), writes=("viscous_stress",)),
+            Term(stage="force", func=acceleration, reads=("rho", "m", "viscous_stress"), target="dv", dv_form="vector"),
+            Term(stage="force", func=heating, reads=("rho", "m", "kind", "viscous_stress"), target="de", requires=("e",)),
+        ]
+
+    def auxiliary_fields(self) -> list[FieldSpec]:
+        return [
+            FieldSpec("velocity_gradient", ("dim", "dim"), "(grad v)^ab = d v^b / d x^a"),
+            FieldSpec("viscous_stress", ("dim", "dim"), "tau = mu eps (Pa)"),
+        ]
+
+    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
+        return (float(self.params.nu),)  # type: ignore[attr-defined]
+
+    def kinematic_viscosity(self, ctx: SceneContext) -> float:
+        return float(self.params.nu)  # type: ignore[attr-defined]
