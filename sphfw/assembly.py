@@ -41,6 +41,7 @@ from .plugin import (
     OPTIONAL_FIELDS,
     PARTICLE_FIELDS,
     VECTOR_FIELDS,
+    VECTOR_RATES,
     BoundaryPlugin,
     KernelPlugin,
     Plugin,
@@ -279,7 +280,7 @@ def _pair_block(terms: list[_BoundTerm], shape: LoopShape, i_may_be_wall: bool) 
     lines = []
     for bt in terms:
         target = bt.term.target
-        if target == "dv":
+        if target in VECTOR_RATES:
             continue
         accs = _accumulators(target, shape.fields.get(target, ()) if bt.term.stage == "sum" else ())
         if bt.term.reduction == "max":
@@ -289,26 +290,29 @@ def _pair_block(terms: list[_BoundTerm], shape: LoopShape, i_may_be_wall: bool) 
         else:
             lines.append(f"{bt.alias}_value = {_term_call(bt)}")
             lines += [f"{acc} += {bt.alias}_value[{k}]" for k, acc in enumerate(accs)]
-    momentum = [bt for bt in terms if bt.term.target == "dv"]
-    if not momentum:
-        return lines
-    acceleration = _momentum_lines([bt for bt in momentum if bt.term.dv_form == "coefficients"], shape.dim)
-    for k, bt in enumerate(bt for bt in momentum if bt.term.dv_form == "vector"):
-        acceleration.append(f"pair_vector{k} = {_term_call(bt)}")
-        acceleration += [f"acc_dv{d} += pair_vector{k}[{d}]" for d in range(shape.dim)]
-    if i_may_be_wall:  # walls do not move: skip their acceleration
-        return lines + ["if i_moves:"] + ["    " + line for line in acceleration]
-    return lines + acceleration
+    moving = []
+    for target in VECTOR_RATES:
+        moving += _vector_lines([bt for bt in terms if bt.term.target == target], target, shape.dim)
+    if moving and i_may_be_wall:  # walls do not move: skip their acceleration and position rate
+        return lines + ["if i_moves:"] + ["    " + line for line in moving]
+    return lines + moving
 
 
-def _momentum_lines(terms: list[_BoundTerm], dim: int) -> list[str]:
-    """dv_i += a gradw + b xij + c vij with the coefficients of all terms added first."""
-    if not terms:
-        return []
-    lines = [f"pair_a{k}, pair_b{k}, pair_c{k} = {_term_call(bt)}" for k, bt in enumerate(terms)]
-    for coef in "abc":
-        lines.append(f"{coef}_sum = " + " + ".join(f"pair_{coef}{k}" for k in range(len(terms))))
-    return lines + [f"acc_dv{d} += a_sum * gradw[{d}] + b_sum * xij[{d}] + c_sum * vij[{d}]" for d in range(dim)]
+def _vector_lines(terms: list[_BoundTerm], target: str, dim: int) -> list[str]:
+    """acc_<target> += a gradw + b xij + c vij with the coefficients of all (a, b, c) terms added
+    first, then the terms that return their vector."""
+    lines = []
+    coefficient_terms = [bt for bt in terms if bt.term.dv_form == "coefficients"]
+    if coefficient_terms:
+        lines += [f"{target}_a{k}, {target}_b{k}, {target}_c{k} = {_term_call(bt)}" for k, bt in enumerate(coefficient_terms)]
+        for coef in "abc":
+            lines.append(f"{target}_{coef} = " + " + ".join(f"{target}_{coef}{k}" for k in range(len(coefficient_terms))))
+        lines += [f"acc_{target}{d} += {target}_a * gradw[{d}] + {target}_b * xij[{d}] + {target}_c * vij[{d}]"
+                  for d in range(dim)]
+    for k, bt in enumerate(bt for bt in terms if bt.term.dv_form == "vector"):
+        lines.append(f"{target}_vector{k} = {_term_call(bt)}")
+        lines += [f"acc_{target}{d} += {target}_vector{k}[{d}]" for d in range(dim)]
+    return lines
 
 
 def _guarded_body(terms: list[_BoundTerm], shape: LoopShape) -> list[str]:
@@ -377,13 +381,17 @@ def _particle_pass(plan: PassPlan, shape: LoopShape, families: list[str]) -> str
 
 def _force_pass(plan: PassPlan, shape: LoopShape, families: list[str]) -> str:
     dim = shape.dim
-    targets = plan.targets
-    outputs = ["dv", *targets, *CORE_REDUCTIONS]
-    init = [f"acc_dv{d} = 0.0" for d in range(dim)]
-    init += [f"acc_{t} = 0.0" for t in targets]  # a max reduction is over non-negative values
+    scalars = [t for t in plan.targets if t not in VECTOR_RATES]
+    vectors = ["dv", *(t for t in plan.targets if t in VECTOR_RATES)]
+    outputs = ["dv", *plan.targets, *CORE_REDUCTIONS]
+    init = [f"acc_{t}{d} = 0.0" for t in vectors for d in range(dim)]
+    init += [f"acc_{t} = 0.0" for t in scalars]  # a max reduction is over non-negative values
     init += ["acc_nn = 0", "acc_rmin = np.inf"]
     body = _guarded_body(plan.terms, shape) + ["acc_nn += 1", "acc_rmin = min(acc_rmin, r)"]
-    zero_rates = [*(f"dv[i, {d}] = 0.0" for d in range(dim)), *(f"{t}[i] = 0.0" for t in targets), "nn[i] = 0", "rmin[i] = np.inf"]
+    zero_rates = [*(f"{t}[i, {d}] = 0.0" for t in vectors for d in range(dim)), *(f"{t}[i] = 0.0" for t in scalars),
+                  "nn[i] = 0", "rmin[i] = np.inf"]
+    moved = [f"        dv[i, {d}] = acc_dv{d} + gravity[{d}]" for d in range(dim)]
+    moved += [f"        {t}[i, {d}] = acc_{t}{d}" for t in vectors[1:] for d in range(dim)]
     lines = [
         "n = x.shape[0]",
         "for i in prange(n):",
@@ -392,10 +400,10 @@ def _force_pass(plan: PassPlan, shape: LoopShape, families: list[str]) -> str:
         *("    " + line for line in init),
         *("    " + line for line in _neighbour_loop(shape, body, skip_self=True)),
         "    if i_moves:",
-        *(f"        dv[i, {d}] = acc_dv{d} + gravity[{d}]" for d in range(dim)),
+        *moved,
         "    else:",
-        *(f"        dv[i, {d}] = 0.0" for d in range(dim)),
-        *(f"    {t}[i] = acc_{t}" for t in targets),
+        *(f"        {t}[i, {d}] = 0.0" for t in vectors for d in range(dim)),
+        *(f"    {t}[i] = acc_{t}" for t in scalars),
         "    nn[i] = acc_nn",
         "    rmin[i] = acc_rmin",
     ]
@@ -413,6 +421,7 @@ def _plan(terms: list[_BoundTerm]) -> tuple[list[PassPlan], dict[str, list[PassP
     force = [bt for bt in evaluation if bt.term.stage == "force"]
     passes = plan_passes([bt for bt in evaluation if bt.term.stage != "force"])
     passes.append(PassPlan("force_pass", "force", force, sorted({bt.term.target for bt in force if bt.term.target != "dv"})))
+    # targets: every rate the force pass fills besides dv (dx, the vector one, included)
     periodic: dict[str, list[PassPlan]] = {}
     for bt in terms:
         if bt.term.schedule == "periodic":

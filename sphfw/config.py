@@ -33,6 +33,7 @@ DEFAULT_PLUGINS: dict[str, str] = {
     "pressure_gradient": "symmetric",
     "tensile_correction": "none",
     "viscosity": "monaghan_artificial",
+    "position_correction": "none",
     "boundary": "dynamic_particles",
     "integrator": "symplectic",
     "timestep": "cfl",

@@ -43,10 +43,11 @@ class State:
 
     def rate_of(self, name: str) -> np.ndarray:
         """Time derivative of an evolved field: dv for v, the declared rate otherwise, and for x
-        the velocity of the fluid (walls keep their positions even where they carry a velocity,
-        as a lid does)."""
+        the velocity of the fluid plus the position correction ``dx`` if a plugin gives one
+        (walls keep their positions even where they carry a velocity, as a lid does)."""
         if name == "x":
-            return np.where(self.fields["kind"][:, None] == FLUID, self.fields["v"], 0.0)
+            velocity = self.fields["v"] + self.rates["dx"] if "dx" in self.rates else self.fields["v"]
+            return np.where(self.fields["kind"][:, None] == FLUID, velocity, 0.0)
         return self.rates["dv" if name == "v" else self.rate_names[name]]
 
     def copy_evolved(self) -> dict[str, np.ndarray]:

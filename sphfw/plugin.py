@@ -15,7 +15,9 @@ parameters:
   A scalar target (``rho``, ``drho``, ``vsig``) receives a float, summed or max-reduced
   over neighbours (a max reduction is for non-negative values: 0 without neighbours); the vector target ``dv`` receives ``(a, b, c)`` meaning
   ``dv_i += a gradw + b xij + c vij``, the form of every central pair force; a term declaring
-  ``dv_form="vector"`` returns the D-tuple to add instead (a stress tensor times gradw).
+  ``dv_form="vector"`` returns the D-tuple to add instead (a stress tensor times gradw). The
+  target ``dx``, a correction of the position rate (dx_i/dt = v_i + dx_i for fluid particles,
+  XSPH), takes the same two forms.
   A ``sum`` term may target a plugin's vector or matrix field (:class:`FieldSpec`): it then
   returns a tuple of the field's components, flattened in C order.
 * ``stage="particle"``: ``f(i, *reads, params)`` returns one value per name in ``writes`` (a
@@ -53,6 +55,10 @@ OPTIONAL_FIELD_START = {"e": 0.0}
 """Value an optional field starts from before the scene's initial state is applied."""
 PARTICLE_FIELDS = CORE_FIELDS + OPTIONAL_FIELDS
 VECTOR_FIELDS = ("x", "v")
+VECTOR_RATES = ("dv", "dx")
+"""Force-pass targets of D components: the acceleration and a position correction (dx/dt = v + dx
+for fluid particles: XSPH, shifting). Their terms return (a, b, c) or, with
+``dv_form="vector"``, the vector itself."""
 
 
 @dataclass(frozen=True)
@@ -121,10 +127,10 @@ class Term:
             raise ValueError(f"pair term {self.func} must declare its target")
         if self.stage == "sum" and self.target in ("kind", *VECTOR_FIELDS):
             raise ValueError(f"sum term {self.func} cannot target {self.target!r}")
-        if self.rate_of and (self.stage != "force" or self.target == "dv"):
+        if self.rate_of and (self.stage != "force" or self.target in VECTOR_RATES):
             raise ValueError(f"term {self.func}: rate_of needs a scalar force-stage target")
-        if self.dv_form == "vector" and self.target != "dv":
-            raise ValueError(f"term {self.func}: dv_form applies to dv terms only")
+        if self.dv_form == "vector" and self.target not in VECTOR_RATES:
+            raise ValueError(f"term {self.func}: dv_form applies to the vector targets {VECTOR_RATES} only")
         if self.schedule == "periodic" and self.stage == "force":
             raise ValueError(f"term {self.func}: periodic terms are sum or particle terms")
         if any(f not in OPTIONAL_FIELDS for f in self.requires):
@@ -310,6 +316,13 @@ class DensityReinitialisationPlugin(Plugin):
 
     def interval_steps(self) -> int:
         return int(getattr(self.params, "every", 1))
+
+
+class PositionCorrectionPlugin(Plugin):
+    """A correction of the particle motion: ``force`` terms targeting ``dx`` (dx_i/dt = v_i + dx_i
+    for fluid particles), e.g. XSPH; ``none`` moves particles with their velocity."""
+
+    family = "position_correction"
 
 
 class TensileCorrectionPlugin(Plugin):

@@ -27,6 +27,7 @@ FAMILIES: dict[str, str] = {
     "pressure_gradient": "discrete pressure-gradient term of the momentum equation",
     "tensile_correction": "correction against the tensile instability",
     "viscosity": "viscosity model",
+    "position_correction": "correction of the particle motion (dx/dt = v + correction)",
     "boundary": "wall treatment",
     "integrator": "time integrator",
     "timestep": "time-step control",

@@ -15,6 +15,7 @@ from .neighbours import NeighbourList, build_cells, build_neighbour_list, is_val
 from .particles import FLUID, OUTSIDE, State, make_particles
 from .plugin import (
     OPTIONAL_FIELD_START,
+    VECTOR_RATES,
     BoundaryPlugin,
     EOSPlugin,
     InitialConditionPlugin,
@@ -330,7 +331,7 @@ def prepare(cfg: ResolvedConfig) -> tuple[State, Evaluator, SceneContext]:
         {family: plugins[family].interval_steps() for family in scheme.source.periodic},
     )
     rates: dict[str, np.ndarray] = {"dv": np.zeros((n, dim)), "nn": np.zeros(n, dtype=np.int64), "rmin": np.zeros(n)}
-    rates.update({t: np.zeros(n) for t in scheme.source.force_targets})
+    rates.update({t: np.zeros((n, dim) if t in VECTOR_RATES else n) for t in scheme.source.force_targets})
     return State(fields, rates, dict(scheme.source.rates)), evaluator, ctx
 
 

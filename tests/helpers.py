@@ -3,7 +3,10 @@ from __future__ import annotations
 
 from typing import Any
 
+import numpy as np
+
 from sphfw.config import ResolvedConfig, resolve
+from sphfw.neighbours import all_pairs
 from sphfw.simulation import Simulation
 
 
@@ -16,3 +19,18 @@ def run_steps(sim: Simulation, steps: int) -> Simulation:
     for _ in range(steps):
         sim.advance()
     return sim
+
+
+def kernel_matrix(sim) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """W_ij (self included) from dense numpy distances and the kernel's shape function."""
+    f = sim.state.fields
+    kernel = sim.cfg.plugins["kernel"]
+    x, h = f["x"], float(f["h"][0])
+    dim = x.shape[1]
+    pairs = all_pairs(x, kernel.support * h)
+    w = np.zeros((len(x), len(x)))
+    q = np.linalg.norm(x[pairs[:, 0]] - x[pairs[:, 1]], axis=1) / h
+    sigma = kernel.normalisation(dim) / h**dim
+    w[pairs[:, 0], pairs[:, 1]] = sigma * np.array([kernel.shape(qq, dim) for qq in q])
+    np.fill_diagonal(w, sigma * kernel.shape(0.0, dim))
+    return w

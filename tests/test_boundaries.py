@@ -4,8 +4,8 @@ from __future__ import annotations
 import pytest
 from conftest import small_tank
 from helpers import run_steps, simulation
-
 from sphfw_std.boundaries import monaghan_repulsive
+
 from sphfw.particles import FLUID
 
 
@@ -28,8 +28,8 @@ def test_repulsive_force_vanishes_beyond_r0(r_over_r0: float) -> None:
 
 def test_literal_review_exponents_are_rejected() -> None:
     # The review prints n2 = 14 > n1 = 12, which makes the force attractive inside r0.
-    from sphfw.errors import ConfigError
     from sphfw.config import resolve
+    from sphfw.errors import ConfigError
 
     data = small_tank(boundary={"name": "monaghan_repulsive", "n1": 12, "n2": 14})
     with pytest.raises(ConfigError, match="n1 .* must exceed n2"):

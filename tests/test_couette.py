@@ -30,7 +30,7 @@ def series(y: np.ndarray, t: float, gap: float, terms: int = 200) -> np.ndarray:
     return U * y / gap + modes.sum(axis=0)
 
 
-def couette(across: int, viscosity: str = "morris_laminar") -> dict:
+def couette(across: int, viscosity: str | dict = "morris_laminar") -> dict:
     dx = L / across
     length = 10 * dx
     channel = {"lower": [0.0, 0.0], "upper": [length, L]}
@@ -43,7 +43,7 @@ def couette(across: int, viscosity: str = "morris_laminar") -> dict:
             "domain": {"lower": [0.0, -5 * dx], "upper": [length, L + 5 * dx], "periodic": [True, False]},
         },
         "physics": {"kernel": {"name": "quintic_spline", "h_factor": 1.0}, "density": "continuity",
-                    "viscosity": {"name": viscosity, "nu": NU},
+                    "viscosity": {"name": viscosity, "nu": NU} if isinstance(viscosity, str) else {**viscosity, "nu": NU},
                     # c0 = 100 U: Mach 0.01
                     "eos": {"name": "linear", "c0": 100 * U}},
         "run": {"t_end": 1.0, "progress": False},
@@ -57,7 +57,7 @@ def wall_positions(f: dict[str, np.ndarray]) -> np.ndarray:
     return f["x"][walls][np.argsort(f["id"][walls])]
 
 
-def profile_errors(across: int, viscosity: str = "morris_laminar") -> dict[float, float]:
+def profile_errors(across: int, viscosity: str | dict = "morris_laminar") -> dict[float, float]:
     """L2 error of u over the fluid particles at each of TIMES, as a fraction of U."""
     sim = simulation(couette(across, viscosity))
     f = sim.state.fields
@@ -93,7 +93,7 @@ def test_couette_profile_against_the_series_solution() -> None:
         assert error < 0.02, (t, error)
 
 
-def steady_profile(across: int, viscosity: str) -> tuple[np.ndarray, np.ndarray]:
+def steady_profile(across: int, viscosity: str | dict) -> tuple[np.ndarray, np.ndarray]:
     """(y, u) of the fluid particles at the steady state (t = 0.6 s), in id order."""
     sim = simulation(couette(across, viscosity))
     while sim.state.time < TIMES[-1] - 1e-12:
@@ -104,19 +104,26 @@ def steady_profile(across: int, viscosity: str) -> tuple[np.ndarray, np.ndarray]
     return f["x"][order][fluid, 1], f["v"][order][fluid, 0]
 
 
-@pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="known defect, measured 5.8 % of U: the stress divergence of a "
-                   "two-pass velocity gradient does not damp the odd-even (zig-zag) velocity mode")
-def test_newtonian_stress_gives_the_laminar_steady_profile() -> None:
-    """Issue 5, acceptance 4: the full stress tensor (two passes: velocity gradient, stress) and
-    Morris' Laplacian give the same steady Couette profile to 2 % of U, at 20 particles across.
+STRESS_ZIGZAG = pytest.mark.xfail(
+    strict=True, reason="known defect, measured 5.8 % of U: with the Laplacian part through the particle stress, "
+    "the odd-even (zig-zag) velocity mode is not damped")
 
-    Not met: the stress form leaves a zig-zag of about +-4 % of U between neighbouring particle
-    rows (the gradient of a mode alternating row by row vanishes on the lattice, so the stress
-    divergence cannot damp what the start-up excites), on a mean profile 2.5 % off at the plates;
-    Morris' form is within 0.18 % of the series. The test fails until the stress form is fixed."""
-    y, u_stress = steady_profile(20, "newtonian_stress")
+
+@pytest.mark.slow
+@pytest.mark.parametrize("laplacian", ["morris", pytest.param("stress", marks=STRESS_ZIGZAG)])
+def test_newtonian_stress_gives_the_laminar_steady_profile(laplacian: str) -> None:
+    """Issue 5, acceptance 4: the full stress tensor and Morris' Laplacian give the same steady
+    Couette profile to 2 % of U, at 20 particles across.
+
+    ``laplacian: morris`` (the default) takes the Laplacian half of div tau from Morris' pair form
+    and the rest from the stress; in shear flow the rest vanishes (measured difference 0 to
+    round-off). ``laplacian: stress``, everything through the particle stress, leaves a zig-zag of
+    about +-4 % of U between neighbouring particle rows on a mean profile 2.5 % off at the plates
+    (measured 5.8 %): a mode alternating row by row has a zero SPH gradient, so the stress
+    divergence cannot damp what the start-up excites. That case is a strict expected failure."""
+    _, u_stress = steady_profile(20, {"name": "newtonian_stress", "laplacian": laplacian})
     _, u_laminar = steady_profile(20, "morris_laminar")
     difference = np.abs(u_stress - u_laminar).max() / U
-    print(f"\nCouette steady state, 20 across: max |u_newtonian - u_morris| = {100 * difference:.3f} % of U")
+    print(f"\nCouette steady state, 20 across, laplacian {laplacian}: max |u_newtonian - u_morris| = "
+          f"{100 * difference:.3g} % of U")
     assert difference < 0.02, difference

@@ -9,9 +9,8 @@ import sys
 import numpy as np
 import pytest
 from conftest import small_tank
-from helpers import run_steps, simulation
+from helpers import kernel_matrix, run_steps, simulation
 
-from sphfw.neighbours import all_pairs
 from sphfw.particles import FLUID
 
 EXACT = 1e-10
@@ -30,21 +29,6 @@ def shake(sim, amplitude: float = 0.2, seed: int = 5) -> None:  # type: ignore[n
     f = sim.state.fields
     f["x"] += np.random.default_rng(seed).uniform(-amplitude, amplitude, f["x"].shape) * 0.05
     sim.evaluate.neighbours = None
-
-
-def kernel_matrix(sim) -> np.ndarray:  # type: ignore[no-untyped-def]
-    """W_ij (self included) from dense numpy distances and the kernel's shape function."""
-    f = sim.state.fields
-    kernel = sim.cfg.plugins["kernel"]
-    x, h = f["x"], float(f["h"][0])
-    dim = x.shape[1]
-    pairs = all_pairs(x, kernel.support * h)
-    w = np.zeros((len(x), len(x)))
-    q = np.linalg.norm(x[pairs[:, 0]] - x[pairs[:, 1]], axis=1) / h
-    sigma = kernel.normalisation(dim) / h**dim
-    w[pairs[:, 0], pairs[:, 1]] = sigma * np.array([kernel.shape(qq, dim) for qq in q])
-    np.fill_diagonal(w, sigma * kernel.shape(0.0, dim))
-    return w
 
 
 def test_normalised_summation_is_eq_15_with_the_summed_neighbour_volumes() -> None:

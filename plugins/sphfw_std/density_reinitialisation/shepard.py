@@ -16,7 +16,13 @@ from numba import njit
 from pydantic import Field
 
 from sphfw.particles import FLUID
-from sphfw.plugin import DensityReinitialisationPlugin, FieldSpec, Parameters, Plugin, Term
+from sphfw.plugin import (
+    DensityReinitialisationPlugin,
+    FieldSpec,
+    Parameters,
+    Plugin,
+    Term,
+)
 
 from .._density_rate import check_density_rate
 

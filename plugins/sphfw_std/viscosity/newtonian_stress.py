@@ -1,7 +1,7 @@
 """Newtonian viscous stress, the review's full stress tensor (eq 12 and the viscous part of eq 17):
 
 (grad v)_i^ab = d v^b / d x^a = sum_j V_j (v_j^b - v_i^b) d W_ij / d x_i^a,  V_j = m_j / rho_j,
-tau_i^ab = mu_i (eps_i^ab),  eps^ab = (grad v)^ab + (grad v)^ba - (2/3) (div v) delta^ab  (eq 12),
+tau_i^ab = mu_i eps_i^ab,  eps^ab = (grad v)^ab + (grad v)^ba - (2/3) (div v) delta^ab  (eq 12),
 dv_i^a/dt += sum_j m_j (tau_i^ab / rho_i^2 + tau_j^ab / rho_j^2) d W_ij / d x_i^b  (eq 17),
 
 mu = rho nu. The velocity gradient is a neighbour pass before the force pass and the stress a
@@ -10,20 +10,36 @@ lid's, enters the gradient; their stress enters the sum), which gives no slip at
 The 2/3 is the review's (three-dimensional) trace factor; for the nearly incompressible flows this
 model is meant for, div v is small either way. The pair force is antisymmetric: momentum is kept.
 
-With an energy equation, the viscous heating is the conjugate of the momentum term (the viscous
-part of eq 18 in the symmetric form of Monaghan 1992, eq 3.6 with sigma for -p):
-de_i/dt += -1/2 sum_j m_j (tau_i^ab / rho_i^2 + tau_j^ab / rho_j^2) v_ij^a d W_ij / d x_i^b, so the
-work the stress does on the kinetic energy returns as heat exactly. nu enters the diffusive
-time-step condition.
+``laplacian`` chooses how the part of div tau that is the Laplacian, mu lap v (from the
+d v^a / d x^b half of eps), is discretised:
+
+* ``"stress"``: as above, through the particle stress (the review's form). A velocity mode
+  alternating from one particle row to the next has a zero SPH gradient, so this form cannot damp
+  it: in steady Couette flow it leaves a zig-zag of about +-4 % of U (tests/test_couette.py).
+* ``"morris"`` (default): with Morris, Fox & Zhu's pair Laplacian (``morris_laminar``), which damps
+  that mode, and the stress tensor only for the rest, mu (d v^b / d x^a - 2/3 div v delta^ab),
+  whose divergence is mu/3 grad div v. The continuum operator is the same; in a shear flow the
+  second part vanishes and the model equals ``morris_laminar``.
+
+Both are one compiled scheme: the choice weights the terms at run time. With an energy equation,
+the viscous heating is the conjugate of each momentum term (the viscous part of eq 18 in the
+symmetric form of Monaghan 1992, eq 3.6 with sigma for -p),
+de_i/dt += -1/2 sum_j m_j (tau_i^ab / rho_i^2 + tau_j^ab / rho_j^2) v_ij^a d W_ij / d x_i^b, and
+Morris' heating for his term, so the work the stress does on the kinetic energy returns as heat
+exactly. nu enters the diffusive time-step condition.
 """
 from __future__ import annotations
+
+from typing import Literal
 
 from numba import njit
 from pydantic import Field
 
 from sphfw.particles import FLUID
 from sphfw.plugin import FieldSpec, Parameters, SceneContext, Term, ViscosityPlugin
-from sphfw.vector import outer, scaled
+from sphfw.vector import dot, outer, scaled
+
+from .morris_laminar import velocity_factor
 
 
 @njit(inline="always")
@@ -33,12 +49,13 @@ def velocity_gradient(i, j, r, w, xij, vij, gradw, rho, m, params):  # type: ign
 
 
 @njit(inline="always")
-def _strain_entry(grad, i, k, d):  # type: ignore[no-untyped-def]
-    """Entry k (flattened, row-major over d x d) of eps_i; 0 beyond d x d."""
+def _strain_entry(grad, i, k, d, laplacian_weight):  # type: ignore[no-untyped-def]
+    """Entry k (flattened, row-major over d x d) of eps_i with its Laplacian half d v^a / d x^b
+    weighted; 0 beyond d x d."""
     if k >= d * d:
         return 0.0
     a, b = k // d, k % d
-    value = grad[i, a, b] + grad[i, b, a]
+    value = grad[i, a, b] + laplacian_weight * grad[i, b, a]
     if a == b:
         divergence = 0.0
         for c in range(d):
@@ -49,12 +66,12 @@ def _strain_entry(grad, i, k, d):  # type: ignore[no-untyped-def]
 
 @njit
 def stress(i, rho, velocity_gradient, params):  # type: ignore[no-untyped-def]
-    mu = rho[i] * params[0]
+    mu, s = rho[i] * params[0], params[1]
     d = velocity_gradient.shape[1]
     g = velocity_gradient
-    tau = (mu * _strain_entry(g, i, 0, d), mu * _strain_entry(g, i, 1, d), mu * _strain_entry(g, i, 2, d),
-           mu * _strain_entry(g, i, 3, d), mu * _strain_entry(g, i, 4, d), mu * _strain_entry(g, i, 5, d),
-           mu * _strain_entry(g, i, 6, d), mu * _strain_entry(g, i, 7, d), mu * _strain_entry(g, i, 8, d))
+    tau = (mu * _strain_entry(g, i, 0, d, s), mu * _strain_entry(g, i, 1, d, s), mu * _strain_entry(g, i, 2, d, s),
+           mu * _strain_entry(g, i, 3, d, s), mu * _strain_entry(g, i, 4, d, s), mu * _strain_entry(g, i, 5, d, s),
+           mu * _strain_entry(g, i, 6, d, s), mu * _strain_entry(g, i, 7, d, s), mu * _strain_entry(g, i, 8, d, s))
     return (tau,)  # 9 entries: enough for 3D, read up to d x d
 
 
@@ -88,8 +105,23 @@ def heating(i, j, r, w, xij, vij, gradw, rho, m, kind, viscous_stress, params): 
     return -0.5 * work
 
 
+@njit(inline="always")
+def laplacian_acceleration(i, j, r, w, xij, vij, gradw, rho, h, m, params):  # type: ignore[no-untyped-def]
+    return 0.0, 0.0, velocity_factor(r, xij, gradw, rho, h, m, i, j, params[0] * (1.0 - params[1]))
+
+
+@njit(inline="always")
+def laplacian_heating(i, j, r, w, xij, vij, gradw, rho, h, m, kind, params):  # type: ignore[no-untyped-def]
+    if kind[i] != FLUID:
+        return 0.0
+    return -0.5 * velocity_factor(r, xij, gradw, rho, h, m, i, j, params[0] * (1.0 - params[1])) * dot(vij, vij)
+
+
 class NewtonianStressParameters(Parameters):
     nu: float = Field(1.0e-6, gt=0.0, description="kinematic viscosity (m^2/s); default water at 20 C")
+    laplacian: Literal["morris", "stress"] = Field(
+        "morris", description="discretisation of the mu lap v part: Morris' pair Laplacian or the particle stress"
+    )
 
 
 class NewtonianStress(ViscosityPlugin):
@@ -102,6 +134,8 @@ class NewtonianStress(ViscosityPlugin):
             Term(stage="particle", func=stress, reads=("rho", "velocity_gradient"), writes=("viscous_stress",)),
             Term(stage="force", func=acceleration, reads=("rho", "m", "viscous_stress"), target="dv", dv_form="vector"),
             Term(stage="force", func=heating, reads=("rho", "m", "kind", "viscous_stress"), target="de", requires=("e",)),
+            Term(stage="force", func=laplacian_acceleration, reads=("rho", "h", "m"), target="dv"),
+            Term(stage="force", func=laplacian_heating, reads=("rho", "h", "m", "kind"), target="de", requires=("e",)),
         ]
 
     def auxiliary_fields(self) -> list[FieldSpec]:
@@ -111,7 +145,8 @@ class NewtonianStress(ViscosityPlugin):
         ]
 
     def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        return (float(self.params.nu),)  # type: ignore[attr-defined]
+        """(nu, weight of the Laplacian half in the stress: 1 for "stress", 0 for "morris")."""
+        return (float(self.params.nu), 1.0 if self.params.laplacian == "stress" else 0.0)  # type: ignore[attr-defined]
 
     def kinematic_viscosity(self, ctx: SceneContext) -> float:
         return float(self.params.nu)  # type: ignore[attr-defined]
