@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 import sphfw
+from sphfw.errors import ConfigError
 from sphfw.simulation import Simulation
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -39,7 +40,10 @@ def main() -> None:
     parser.add_argument("--warmup", type=int, default=300, help="steps before timing")
     parser.add_argument("--repeats", type=int, default=50)
     args = parser.parse_args()
-    sim = Simulation.from_config(sphfw.load_config(args.config, ["run.progress=false", *args.overrides]))
+    try:
+        sim = Simulation.from_config(sphfw.load_config(args.config, ["run.progress=false", *args.overrides]))
+    except ConfigError as exc:
+        raise SystemExit(f"error: {exc}") from None
     for _ in range(args.warmup):
         sim.advance()
     ev, fields, rates = sim.evaluate, sim.state.fields, sim.state.rates
@@ -49,7 +53,7 @@ def main() -> None:
     total = 0.0
     for plan in passes:
         compiled = getattr(ev.scheme.module, plan.name)
-        outputs = [ev.scratch.setdefault(t, np.empty_like(fields[t])) for t in plan.targets]
+        outputs = [ev.scratch[t] for t in plan.targets]
         ms = median_ms(lambda: compiled(*common, *outputs), args.repeats)
         total += ms
         print(f"  {plan.name:<24} {ms:7.3f} ms  {', '.join(plan.targets)}")

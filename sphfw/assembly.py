@@ -109,6 +109,12 @@ class SchemeSource:
     def force_targets(self) -> list[str]:
         return self.passes[-1].targets
 
+    @property
+    def sum_targets(self) -> list[str]:
+        """Every field a sum pass writes, in the evaluation or a periodic list (each needs a scratch array)."""
+        plans = self.passes + [p for plans in self.periodic.values() for p in plans]
+        return sorted({t for p in plans if p.kind == "sum" for t in p.targets})
+
 
 def _bind_terms(plugins: dict[str, Plugin]) -> list[_BoundTerm]:
     bound = []
@@ -420,8 +426,8 @@ def _plan(terms: list[_BoundTerm]) -> tuple[list[PassPlan], dict[str, list[PassP
     evaluation = [bt for bt in terms if bt.term.schedule == "evaluation"]
     force = [bt for bt in evaluation if bt.term.stage == "force"]
     passes = plan_passes([bt for bt in evaluation if bt.term.stage != "force"])
+    # the force pass's targets: every rate it fills besides dv (the vector dx included)
     passes.append(PassPlan("force_pass", "force", force, sorted({bt.term.target for bt in force if bt.term.target != "dv"})))
-    # targets: every rate the force pass fills besides dv (dx, the vector one, included)
     periodic: dict[str, list[PassPlan]] = {}
     for bt in terms:
         if bt.term.schedule == "periodic":

@@ -284,7 +284,7 @@ class Evaluator:
             if plan.kind == "particle":
                 compiled(*common)
                 continue
-            outputs = [self.scratch.setdefault(t, np.empty_like(fields[t])) for t in plan.targets]
+            outputs = [self.scratch[t] for t in plan.targets]
             compiled(*common, *outputs)
             for target, new in zip(plan.targets, outputs):
                 np.copyto(fields[target], new)
@@ -329,6 +329,7 @@ def prepare(cfg: ResolvedConfig) -> tuple[State, Evaluator, SceneContext]:
         params,
         ctx.gravity,
         {family: plugins[family].interval_steps() for family in scheme.source.periodic},
+        {t: np.empty_like(fields[t]) for t in scheme.source.sum_targets},
     )
     rates: dict[str, np.ndarray] = {"dv": np.zeros((n, dim)), "nn": np.zeros(n, dtype=np.int64), "rmin": np.zeros(n)}
     rates.update({t: np.zeros((n, dim) if t in VECTOR_RATES else n) for t in scheme.source.force_targets})
