@@ -9,8 +9,9 @@ import functools
 import json
 import os
 import sys
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import click
 
@@ -95,12 +96,18 @@ def run(config: Path, outdir: Path | None, overrides: tuple[str, ...], progress:
 @click.option("--report", "draw_report", is_flag=True, help="draw error against cost of the finished points instead")
 @click.option("--error", help="--report: the metric on the error axis (default the study's first)")
 @click.option("--cost", default="wall_seconds", show_default=True, help="--report: the cost axis")
+@click.option("--map", "map_axis", metavar="AXIS", help="map where the finished points stop being stable along "
+              "the numeric axis AXIS (e.g. physics.timestep.cfl) instead")
 @_reported
 def study(study: Path, outdir: Path | None, workers: int | None, scheduler: str | None, draw_report: bool,
-          error: str | None, cost: str) -> None:
+          error: str | None, cost: str, map_axis: str | None) -> None:
     """Run the parameter study STUDY: every point of its axes not yet in its dataset."""
-    from .study import default_study_dir, report, run_study
+    from .study import default_study_dir, map_report, report, run_study
 
+    if map_axis:
+        figure, table = map_report(outdir or default_study_dir(study), map_axis)
+        click.echo(f"sphfw study: {figure} and {table}", err=True)
+        return
     if draw_report:
         figure, table = report(outdir or default_study_dir(study), error, cost)
         click.echo(f"sphfw study: {figure} and {table}", err=True)

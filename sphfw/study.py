@@ -424,3 +424,101 @@ def _short_labels(values: list[Any]) -> dict[Any, str]:
         differing = [f"{k}={section[k]}" for k in section if k != "name" and any(t.get(k) != section[k] for t in twins)]
         labels[value] = " ".join([str(name), *differing]).strip()
     return labels
+
+
+def stability_map(data: Any, axis: str) -> Any:
+    """Where a study's runs stop being stable along ``axis`` (a numeric axis: a Courant number,
+    a Mach number), for every combination of its other axes: one row each, with the largest
+    value of ``axis`` below which every point is ``ok`` (``largest_stable``; NaN when the first
+    already is not), the value after it (``first_unstable``; NaN when all are ok), the check
+    that stopped that point (``stopped_by``) and whether any larger value ran ``ok`` again
+    (``stable_again``: the limit is not a sharp threshold there). Repeats count as one point that
+    is ok only if all are."""
+    import pandas as pd
+
+    if axis not in data.dims or data[axis].dtype.kind not in "fi":
+        numeric = [d for d in data.dims if d != "repeat" and data[d].dtype.kind in "fi"]
+        raise ConfigError(f"no numeric axis {axis!r} in the study; its numeric axes: {', '.join(numeric) or 'none'}")
+    data = data.sortby(axis)
+    ok = (data["status"] == "ok").all("repeat")
+    values = data[axis].values
+    others = [d for d in ok.dims if d != axis]
+    rows = []
+    for position in itertools.product(*(range(ok.sizes[d]) for d in others)):
+        selected = dict(zip(others, position))
+        line = ok.isel(selected).transpose(axis).values
+        first_bad = int(np.argmin(line)) if not line.all() else len(line)
+        stopped_by = ""
+        if first_bad < len(line):
+            messages = data["message"].isel(selected).isel({axis: first_bad}).values.ravel()
+            stopped_by = _stopping_check(next((m for m in messages if m), ""))
+        rows.append({**{d: data[d].values[k] for d, k in selected.items()},
+                     "largest_stable": values[first_bad - 1] if first_bad > 0 else np.nan,
+                     "first_unstable": values[first_bad] if first_bad < len(line) else np.nan,
+                     "stopped_by": stopped_by, "stable_again": bool(line[first_bad + 1:].any())})
+    return pd.DataFrame(rows)
+
+
+def _stopping_check(message: str) -> str:
+    """The health check an instability message names (``check 'mach' failed ...``), else the
+    message's start."""
+    if message.startswith("check '"):
+        return message.split("'")[1]
+    return message[:40]
+
+
+def map_report(outdir: Path, axis: str) -> tuple[Path, Path]:
+    """``stability_map`` of a study's dataset as a Markdown table ``stability.md`` and a figure
+    ``stability.png`` (each combination's points along ``axis``: ok or not) in the study folder."""
+    import xarray as xr
+
+    path = outdir / "study.nc"
+    if not path.exists():
+        raise ConfigError(f"{outdir}: no study.nc (run the study first)")
+    with xr.open_dataset(path, engine="h5netcdf") as data:
+        data = data.load()
+    table = stability_map(data, axis)
+    markdown = outdir / "stability.md"
+    with atomic_path(markdown) as tmp:
+        tmp.write_text(map_markdown(table), encoding="utf-8")
+    figure = outdir / "stability.png"
+    _plot_map(data, axis, table, figure)
+    return figure, markdown
+
+
+def map_markdown(table: Any) -> str:
+    """A stability map as a Markdown table, plugin sections by their short labels."""
+    axes = [c for c in table.columns if c not in ("largest_stable", "first_unstable", "stopped_by", "stable_again")]
+    short = {a: _short_labels(list(table[a].unique())) for a in axes}
+    lines = ["| " + " | ".join([*axes, "largest stable", "first unstable", "stopped by"]) + " |",
+             "|" + "---|" * (len(axes) + 3)]
+    for row in table.to_dict("records"):
+        largest = "none" if np.isnan(row["largest_stable"]) else f"{row['largest_stable']:g}"
+        first = "none (all ok)" if np.isnan(row["first_unstable"]) else f"{row['first_unstable']:g}"
+        if row["stable_again"]:
+            first += " (ok again above)"
+        cells = [short[a][row[a]] for a in axes] + [largest, first, row["stopped_by"]]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def _plot_map(data: Any, axis: str, table: Any, figure: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import ListedColormap
+
+    others = [d for d in data["status"].dims if d not in (axis, "repeat")]
+    ok = (data["status"] == "ok").all("repeat").transpose(*others, axis).values.reshape(-1, data.sizes[axis])
+    short = {d: _short_labels(list(data[d].values)) for d in others}
+    labels = [", ".join(short[d][row[d]] for d in others) for row in table.to_dict("records")]
+    fig, ax = plt.subplots(figsize=(7.5, 0.9 + 0.22 * len(labels)))
+    ax.imshow(ok, cmap=ListedColormap(["#d7301f", "#4daf4a"]), vmin=0, vmax=1, aspect="auto", interpolation="none")
+    ax.set_xticks(range(data.sizes[axis]), [f"{v:g}" for v in data[axis].values], fontsize=7)
+    ax.set_yticks(range(len(labels)), labels, fontsize=7)
+    ax.set_xlabel(f"{axis} (green: ran to the end; red: stopped)")
+    fig.tight_layout()
+    with atomic_path(figure) as tmp:
+        fig.savefig(tmp, format="png", dpi=120)
+    plt.close(fig)

@@ -1,6 +1,7 @@
-"""In-process helpers for tests that step a scene without writing a run folder."""
+"""Helpers for tests: stepping a scene in process, and checking what a run left in its folder."""
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -8,7 +9,9 @@ from conftest import CONFIGS, small_tank
 
 import sphfw
 from sphfw.config import ResolvedConfig, resolve
+from sphfw.io import read_snapshot
 from sphfw.neighbours import all_pairs
+from sphfw.particles import FLUID
 from sphfw.simulation import Simulation
 
 
@@ -24,6 +27,31 @@ def free_block(dx: float, **physics: Any) -> Simulation:
     data["scene"]["walls"] = []
     data["scene"]["gravity"] = None
     return simulation(data)
+
+
+def block_in_tension(correction: str, dx: float = 0.05) -> dict[str, Any]:
+    """A periodic unit block of fluid at rest under uniform tension: linear EOS, c0 = 10 m/s and
+    background pressure -5000 Pa, i.e. p = -0.05 rho0 c0^2 (the tensile instability's scene,
+    Monaghan 2000), with the tensile ``correction`` plugin."""
+    return {
+        "scene": {"dimension": 2, "dx": dx, "gravity": None,
+                  "fluid": [{"box": {"lower": [0.0, 0.0], "upper": [1.0, 1.0]}}],
+                  "domain": {"lower": [0.0, 0.0], "upper": [1.0, 1.0], "periodic": [True, True]}},
+        "physics": {"density": "continuity", "eos": {"name": "linear", "c0": 10.0, "background_pressure": -5000.0},
+                    "tensile_correction": correction},
+        "run": {"t_end": 10.0, "progress": False},
+        "output": {"every": 10.0},
+    }
+
+
+def shake(sim: Simulation, fraction: float, seed: int) -> None:
+    """Move every fluid particle by a uniform random amount of up to ``fraction`` dx along each
+    axis, and rebuild the neighbour list and rates for the new positions."""
+    f = sim.state.fields
+    fluid = f["kind"] == FLUID
+    f["x"][fluid] += np.random.default_rng(seed).uniform(-fraction, fraction, f["x"][fluid].shape) * sim.ctx.dx
+    sim.evaluate.neighbours = None
+    sim.refresh()
 
 
 def run_steps(sim: Simulation, steps: int) -> Simulation:
@@ -80,3 +108,24 @@ def hydrostatic_tank_run(outdir: Any, overrides: list[str], dx: float = 0.05) ->
             band = np.abs(x[:, 1] - level) < dx
             ratios.append((level, float(p[band].mean() / (rho0 * g * (height - x[band, 1])).mean())))
     return int(run.diagnostics["leaked_particles"].max()), ratios, lowest
+
+
+def assert_kept(outdir: Path) -> None:
+    """After an instability stop: the snapshots before it are readable and finite, and the
+    failing state is dumped."""
+    snapshots = sorted((outdir / "snapshots").glob("snap_*.h5"))
+    assert snapshots, "no snapshot kept"
+    last = read_snapshot(snapshots[-1])
+    assert np.isfinite(last["x"].values).all() and np.isfinite(last["v"].values).all()
+    assert (outdir / "failure_state.h5").exists()
+
+
+def assert_finite_output(outdir: Path) -> None:
+    """Every value of every snapshot a finished run wrote is finite."""
+    snapshots = sorted((outdir / "snapshots").glob("snap_*.h5"))
+    assert snapshots, "no snapshot written"
+    for path in snapshots:
+        snap = read_snapshot(path)
+        for name, values in snap.data_vars.items():
+            if values.dtype.kind == "f":
+                assert np.isfinite(values.values).all(), (path.name, name)

@@ -10,10 +10,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 from conftest import CONFIGS
+from helpers import assert_kept
 
 import sphfw
 from sphfw.errors import InstabilityError
-from sphfw.io import read_snapshot
 from sphfw.simulation import Simulation
 
 TANK = CONFIGS / "hydrostatic_tank_2d.yaml"
@@ -31,15 +31,6 @@ def sphfw_run(config: Path, outdir: Path, overrides: list[str]) -> subprocess.Co
     sets = [arg for item in overrides for arg in ("--set", item)]
     return subprocess.run([sys.executable, "-m", "sphfw", "run", str(config), "-o", str(outdir), *sets],
                           capture_output=True, text=True, check=False)
-
-
-def assert_kept(outdir: Path) -> None:
-    """The snapshots before the failure are readable and finite; the failing state is dumped."""
-    snapshots = sorted((outdir / "snapshots").glob("snap_*.h5"))
-    assert snapshots, "no snapshot kept"
-    last = read_snapshot(snapshots[-1])
-    assert np.isfinite(last["x"].values).all() and np.isfinite(last["v"].values).all()
-    assert (outdir / "failure_state.h5").exists()
 
 
 def assert_stopped_by(check: str, done: subprocess.CompletedProcess[str], outdir: Path, *words: str) -> None:

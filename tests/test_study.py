@@ -14,7 +14,15 @@ import yaml
 from conftest import CONFIGS
 
 from sphfw.errors import ConfigError
-from sphfw.study import load_study, pareto_front, points, report, run_study
+from sphfw.study import (
+    load_study,
+    map_markdown,
+    pareto_front,
+    points,
+    report,
+    run_study,
+    stability_map,
+)
 
 STUDY = {
     "base": str(CONFIGS / "hydrostatic_tank_2d.yaml"),
@@ -71,6 +79,12 @@ def test_a_study_runs_its_points_records_failures_and_resumes(tmp_path: Path) ->
     figure, table = report(outdir)
     assert figure.stat().st_size > 0
     assert table.read_text().count("\n| 0.") == 4  # the four ok points, unstable ones left out
+    mapped = subprocess.run([sys.executable, "-m", "sphfw", "study", str(path), "-o", str(outdir), "--map",
+                             "run.min_dt_fraction"], capture_output=True, text=True, check=False)
+    assert mapped.returncode == 0, mapped.stderr
+    rows = (outdir / "stability.md").read_text().splitlines()[2:]
+    assert rows == [f"| {alpha:g} | 0.001 | 0.99999 | time step |" for alpha in (0.05, 0.1, 0.2, 0.4)], rows
+    assert (outdir / "stability.png").stat().st_size > 0
 
 
 def test_zipped_axes_step_together_and_a_bad_study_names_its_key(tmp_path: Path) -> None:
@@ -138,3 +152,29 @@ def test_a_study_on_a_dask_cluster_gives_the_local_results(tmp_path: Path) -> No
     assert (remote["status"].values == "ok").all()
     for name in ("steps", "end_time", "mass_change"):  # end_time sums the 30 adaptive steps: the same bits
         np.testing.assert_array_equal(remote[name].values, local[name].values, err_msg=name)
+
+
+def test_the_stability_map_finds_where_each_row_stops_being_stable() -> None:
+    """Four rows along a Courant-number axis: stable up to 0.4, stable throughout, unstable from
+    the start, and unstable at 0.2 but ok again at 0.8 (a limit that is not a sharp threshold).
+    The axis is given out of order, and a repeat that failed makes its point unstable."""
+    cfl = [0.8, 0.1, 0.2, 0.4]
+    ok = {"edge": [0, 1, 1, 1], "always": [1, 1, 1, 1], "never": [0, 0, 0, 0], "again": [1, 1, 0, 0]}
+    status = np.array([[["ok" if good else "unstable"] * 2 for good in line] for line in ok.values()], dtype=object)
+    message = np.where(status == "ok", "", "check 'mach' failed at step 3, t = 0.1 s: Mach number 0.6 above 0.5")
+    data = xr.Dataset({"status": (("scheme", "cfl", "repeat"), status.astype(str)),
+                       "message": (("scheme", "cfl", "repeat"), message.astype(str))},
+                      coords={"scheme": list(ok), "cfl": cfl, "repeat": [0, 1]})
+    table = stability_map(data, "cfl")
+    rows = {row["scheme"]: row for row in table.to_dict("records")}
+    assert (rows["edge"]["largest_stable"], rows["edge"]["first_unstable"]) == (0.4, 0.8)
+    assert rows["edge"]["stopped_by"] == "mach" and not rows["edge"]["stable_again"]
+    assert rows["always"]["largest_stable"] == 0.8 and np.isnan(rows["always"]["first_unstable"])
+    assert np.isnan(rows["never"]["largest_stable"]) and rows["never"]["first_unstable"] == 0.1
+    assert (rows["again"]["largest_stable"], rows["again"]["first_unstable"]) == (0.1, 0.2)
+    assert rows["again"]["stable_again"]
+    data["status"][1, 2, 1] = "failed"  # "always" at 0.2: one repeat of two failed
+    assert stability_map(data, "cfl").to_dict("records")[1]["first_unstable"] == 0.2
+    assert "| again | 0.1 | 0.2 (ok again above) | mach |" in map_markdown(table)
+    with pytest.raises(ConfigError, match="no numeric axis 'scheme'.*numeric axes: cfl"):
+        stability_map(data, "scheme")

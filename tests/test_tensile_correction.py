@@ -11,29 +11,15 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from helpers import run_steps, simulation
+from helpers import block_in_tension, run_steps, shake, simulation
 
-DX = 0.05
-
-
-def block_in_tension(correction: str) -> dict:
-    return {
-        "scene": {"dimension": 2, "dx": DX, "gravity": None,
-                  "fluid": [{"box": {"lower": [0.0, 0.0], "upper": [1.0, 1.0]}}],
-                  "domain": {"lower": [0.0, 0.0], "upper": [1.0, 1.0], "periodic": [True, True]}},
-        "physics": {"density": "continuity", "eos": {"name": "linear", "c0": 10.0, "background_pressure": -5000.0},
-                    "tensile_correction": correction},
-        "run": {"t_end": 10.0, "progress": False},
-        "output": {"every": 10.0},
-    }
+DX = 0.05  # helpers.block_in_tension's spacing
 
 
 def closest_pair_over(correction: str, steps: int) -> tuple[float, np.ndarray]:
     sim = simulation(block_in_tension(correction))
+    shake(sim, 0.02, seed=2)
     f = sim.state.fields
-    f["x"] += np.random.default_rng(2).uniform(-0.02, 0.02, f["x"].shape) * DX
-    sim.evaluate.neighbours = None
-    sim.refresh()
     momentum0 = (f["m"][:, None] * f["v"]).sum(axis=0)
     closest = np.inf
     for _ in range(steps // 50):

@@ -2,7 +2,7 @@
 
 * ``energy``: an inviscid periodic sound wave (1D ideal gas, gamma = 1.4, rho = p = 1, 200
   particles, velocity amplitude 0.05 c, no viscosity, thermal energy equation, summation density)
-  for 10^4 steps at each integrator's default Courant number (0.25; euler 0.15): the relative change of the total (kinetic plus internal) energy,
+  for 10^4 steps at each integrator's default Courant number (0.25; euler 0.075): the relative change of the total (kinetic plus internal) energy,
   which the semi-discrete SPH equations conserve exactly, so what drifts is the integrator's;
 * ``cfl``: the dam break at dx = 0.04 m to t = 1 s, the Courant number bisected between 0.05 and
   2 (the ``cfl`` plugin's range) for the largest that runs without an instability stop (seven

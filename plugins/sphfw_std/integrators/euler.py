@@ -16,7 +16,9 @@ from ._stages import current_rates, set_stage
 class Euler(IntegratorPlugin):
     __doc__ = __doc__
     evaluations_per_step = 1
-    default_cfl = 0.15  # 74 % of 0.202, the largest the dam-break bisection found stable (docs/validation.md)
+    # 75 % of 0.1, its largest stable Courant number on the tank at rest with alpha = 0.1 (the
+    # dam break allows 0.202; without viscosity no step is stable: docs/stability.md)
+    default_cfl = 0.075
 
     def step(self, state: Any, dt: float, evaluate: Callable[[Any], None]) -> None:
         set_stage(state, state.copy_evolved(), [(dt, current_rates(state))])

@@ -34,8 +34,8 @@ def signal_speed(i, j, r, w, xij, vij, gradw, h, params):  # type: ignore[no-unt
 
 class CFLParameters(Parameters):
     cfl: float | None = Field(
-        None, gt=0.0, le=2.0, description="Courant number applied to the acoustic and force conditions; default the "
-                                          "integrator's (0.25; euler 0.15)")
+        None, gt=0.0, le=4.0, description="Courant number applied to the acoustic and force conditions; default the "
+                                          "integrator's (0.25; euler 0.075)")
     diffusive_coefficient: float = Field(0.125, gt=0.0, le=1.0, description="coefficient of h^2/D (D: viscosity or diffusivity)")
     energy_coefficient: float | None = Field(0.3, gt=0.0, le=1.0, description="largest fraction by which a particle's "
                                              "internal energy may change in one step, when the energy is evolved; "
