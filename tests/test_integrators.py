@@ -133,7 +133,7 @@ def test_the_time_step_takes_the_integrators_courant_number_unless_the_config_gi
         return simulation(data).dt
 
     default = REG.get("integrator", "euler").cls.default_cfl / REG.get("integrator", "symplectic").cls.default_cfl
-    assert default == pytest.approx(0.6)
+    assert default == pytest.approx(0.3)  # 0.075 / 0.25: euler is stable on a tank at rest up to 0.1 only (docs/stability.md)
     assert first_dt("euler") / first_dt("symplectic") == pytest.approx(default, rel=1e-12)
     given = {"name": "cfl", "cfl": 0.3}
     assert first_dt("euler", given) == pytest.approx(first_dt("symplectic", given), rel=1e-12)

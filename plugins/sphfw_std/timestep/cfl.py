@@ -17,8 +17,9 @@ from __future__ import annotations
 
 from typing import Any
 
+import numba
 import numpy as np
-from numba import njit
+from numba import njit, prange
 from pydantic import Field
 
 from sphfw.particles import FLUID
@@ -30,6 +31,31 @@ from .._monaghan import mu
 @njit(inline="always")
 def signal_speed(i, j, r, w, xij, vij, gradw, h, params):  # type: ignore[no-untyped-def]
     return abs(mu(r, xij, vij, 0.5 * (h[i] + h[j])))
+
+
+@njit(parallel=True, cache=True)
+def fluid_limits(kind, h, c, vsig, dv, chunks):  # type: ignore[no-untyped-def]
+    """Per chunk of particles, over the fluid: min h/(c + vsig) (dt_cv), min h/|a| (dt_f squared)
+    and min h; the caller reduces the chunks (a prange loop reduces only sums; ``chunks`` comes
+    from the caller, as numba.get_num_threads inside a compiled function keeps it out of the
+    cache). One pass instead of numpy's masked copies and temporaries, which cost more than the
+    force pass's per-particle work at a few thousand particles."""
+    n = kind.shape[0]
+    size = (n + chunks - 1) // chunks
+    out = np.full((chunks, 3), np.inf)
+    for k in prange(chunks):
+        acoustic, force, smallest = np.inf, np.inf, np.inf
+        for i in range(k * size, min(n, (k + 1) * size)):
+            if kind[i] != FLUID:
+                continue
+            accel2 = 0.0
+            for a in range(dv.shape[1]):
+                accel2 += dv[i, a] * dv[i, a]
+            acoustic = min(acoustic, h[i] / (c[i] + vsig[i]))
+            force = min(force, h[i] / max(np.sqrt(accel2), 1e-300))
+            smallest = min(smallest, h[i])
+        out[k, 0], out[k, 1], out[k, 2] = acoustic, force, smallest
+    return out
 
 
 class CFLParameters(Parameters):
@@ -53,16 +79,15 @@ class CFL(TimestepPlugin):
 
     def time_step(self, state: Any, ctx: SceneContext, diffusivity: float) -> tuple[float, str]:
         f = state.fields
-        fluid = f["kind"] == FLUID
-        h = f["h"][fluid]
-        acoustic = float(np.min(h / (f["c"][fluid] + state.rates["vsig"][fluid]), initial=np.inf))
-        accel = np.sqrt((state.rates["dv"][fluid] ** 2).sum(axis=1))
-        force = float(np.min(np.sqrt(h / np.maximum(accel, 1e-300)), initial=np.inf))
+        limits = fluid_limits(f["kind"], f["h"], f["c"], state.rates["vsig"], state.rates["dv"],
+                              4 * numba.get_num_threads())
+        acoustic, force_squared, smallest_h = limits[:, 0].min(), limits[:, 1].min(), limits[:, 2].min()
         cfl = self.params.cfl or ctx.courant_number  # type: ignore[attr-defined]
-        candidates = {"acoustic": cfl * acoustic, "force": cfl * force}
+        candidates = {"acoustic": cfl * float(acoustic), "force": cfl * float(np.sqrt(force_squared))}
         if diffusivity > 0.0:
-            candidates["diffusive"] = self.params.diffusive_coefficient * float(h.min()) ** 2 / diffusivity  # type: ignore[attr-defined]
+            candidates["diffusive"] = self.params.diffusive_coefficient * float(smallest_h) ** 2 / diffusivity  # type: ignore[attr-defined]
         if "de" in state.rates and self.params.energy_coefficient is not None:  # type: ignore[attr-defined]
+            fluid = f["kind"] == FLUID
             candidates["energy"] = self.energy_condition(np.abs(f["e"][fluid]), np.abs(state.rates["de"][fluid]))
         limit = min(candidates, key=candidates.__getitem__)
         return candidates[limit], limit
