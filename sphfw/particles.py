@@ -4,12 +4,32 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+from numba import njit
 
 FLUID = 0
 BOUNDARY = 1
 OUTSIDE = 2
 """A particle that left a non-periodic domain: frozen and out of every sum (``particles_outside``)."""
 KIND_NAMES = {FLUID: "fluid", BOUNDARY: "boundary", OUTSIDE: "outside"}
+NO_CORRECTION = np.zeros((0, 0))
+
+
+@njit(cache=True)
+def fluid_velocity(v, correction, kind):  # type: ignore[no-untyped-def]
+    """The position rate: v (plus the position correction, when ``correction`` is not empty) for
+    fluid particles, zero for the rest. One serial pass (a parallel launch costs more than the work at
+    a few thousand particles); numpy's where and sum cost several times as much."""
+    out = np.empty_like(v)
+    corrected = correction.shape[0] > 0
+    for i in range(v.shape[0]):
+        for a in range(v.shape[1]):
+            if kind[i] != FLUID:
+                out[i, a] = 0.0
+            elif corrected:
+                out[i, a] = v[i, a] + correction[i, a]
+            else:
+                out[i, a] = v[i, a]
+    return out
 
 
 @dataclass
@@ -49,8 +69,8 @@ class State:
         the velocity of the fluid plus the position correction ``dx`` if a plugin gives one
         (walls keep their positions even where they carry a velocity, as a lid does)."""
         if name == "x":
-            velocity = self.fields["v"] + self.rates["dx"] if "dx" in self.rates else self.fields["v"]
-            return np.where(self.fields["kind"][:, None] == FLUID, velocity, 0.0)
+            correction = self.rates.get("dx", NO_CORRECTION)
+            return fluid_velocity(self.fields["v"], correction, self.fields["kind"])
         if name == "v":
             return self.rates["dv"]
         rate = self.rate_names[name]

@@ -16,7 +16,7 @@ def set_stage(state: Any, start: dict[str, np.ndarray], steps: list[tuple[float,
               names: tuple[str, ...] | None = None) -> None:
     """fields = start + sum_k dt_k rates_k for each evolved field (or those in ``names``)."""
     for name in names or state.evolved:
-        value = start[name].copy()
+        value = state.fields[name]
+        np.copyto(value, start[name])  # rates are never the fields they advance, so in place is safe
         for dt, rates in steps:
             value += dt * rates[name]
-        state.fields[name][:] = value
