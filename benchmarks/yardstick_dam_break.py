@@ -231,9 +231,9 @@ def _forces(x, v, rho, pr, c, m, moves, start, index, kern, visc, gravity, dv, d
             mu = h * (u0 * d0 + u1 * d1) / (r * r + eta2)
             largest = max(largest, abs(mu))
             if moving:  # walls feel no force: skip the pressure and viscous terms
-                coef = -m[j] * (pr_i + pr[j])
-                if mu < 0.0:  # approaching pair: Monaghan's Pi_ij
-                    coef += -m[j] * (visc * (c_i + c[j]) * mu / (0.5 * (rho_i + rho[j])))
+                # Monaghan's Pi_ij, zero for receding pairs through min(mu, 0) rather than a branch,
+                # as sphfw's plugin computes it (the branch is mispredicted half the time)
+                coef = -m[j] * (pr_i + pr[j]) - m[j] * (visc * (c_i + c[j]) * min(mu, 0.0) / (0.5 * (rho_i + rho[j])))
                 a0 += coef * g0
                 a1 += coef * g1
         if moving:

@@ -21,11 +21,11 @@ from .._monaghan import mu
 
 @njit(inline="always")
 def viscous_pressure(r, xij, vij, rho, c, h, i, j, alpha, beta):  # type: ignore[no-untyped-def]
-    """Pi_ij, zero for receding pairs."""
-    mu_ij = mu(r, xij, vij, 0.5 * (h[i] + h[j]))
-    if mu_ij >= 0.0:
-        return 0.0
-    return (-alpha * 0.5 * (c[i] + c[j]) * mu_ij + beta * mu_ij * mu_ij) / (0.5 * (rho[i] + rho[j]))
+    """Pi_ij, zero for receding pairs. Without a branch: mu_ij is clamped at zero, which gives
+    Pi_ij = 0 for receding pairs exactly (neighbours approach or recede in no predictable
+    order, and a mispredicted branch per pair cost a third of the dam break's force pass)."""
+    approach = min(mu(r, xij, vij, 0.5 * (h[i] + h[j])), 0.0)
+    return (-alpha * 0.5 * (c[i] + c[j]) * approach + beta * approach * approach) / (0.5 * (rho[i] + rho[j]))
 
 
 @njit(inline="always")
