@@ -156,10 +156,14 @@ def _is_active(active, i):  # type: ignore[no-untyped-def]
     return active is None or active[i]
 
 
+UNLIMITED = np.iinfo(np.int64).max
+
+
 @njit(inline="always")
-def _cell_walk(point, cell_of_point, x, radius2, start, order, shape, periodic, period, active, index, slot):
-    """Count the particles near ``point`` (in cell ``cell_of_point``) in its 3^D cells; write them
-    to index[slot:] unless index is None."""
+def _cell_walk(point, cell_of_point, x, radius2, start, order, shape, periodic, period, active, index, slot,
+               room=UNLIMITED):
+    """Count the particles near ``point`` (in cell ``cell_of_point``) in its 3^D cells; write the
+    first ``room`` of them to index[slot:] unless index is None."""
     found = 0
     for s in range(3 ** x.shape[1]):
         cell = _stencil_cell(cell_of_point, s, shape, periodic)
@@ -167,26 +171,52 @@ def _cell_walk(point, cell_of_point, x, radius2, start, order, shape, periodic, 
             for k in range(start[cell], start[cell + 1]):
                 j = order[k]
                 if _is_active(active, j) and _close(point, x, j, radius2, period):
-                    if index is not None:
+                    if index is not None and found < room:
                         index[slot + found] = j
                     found += 1
     return found
 
 
 @njit(parallel=True, cache=True)
-def _cell_neighbours(x, radius, coords, start, order, shape, periodic, period, active):
+def _cell_neighbours(x, radius, coords, start, order, shape, periodic, period, active, room):
+    """One walk per particle, into a buffer of ``room`` slots each, then the CSR arrays filled
+    from it; a particle with more neighbours than that walks again into its place. (Counting in
+    one walk and filling in a second cost twice the walk.)"""
     n = x.shape[0]
     radius2 = radius * radius
     counts = np.zeros(n + 1, dtype=np.int64)
+    buffer = np.empty(n * room, dtype=np.int32)
     for i in prange(n):
         if _is_active(active, i):
-            counts[i + 1] = _cell_walk(x[i], coords[i], x, radius2, start, order, shape, periodic, period, active, None, 0)
+            counts[i + 1] = _cell_walk(x[i], coords[i], x, radius2, start, order, shape, periodic, period, active,
+                                       buffer, i * room, room)
     offsets = np.cumsum(counts)
     index = np.empty(offsets[-1], dtype=np.int64)
     for i in prange(n):
-        if _is_active(active, i):
+        found = counts[i + 1]
+        if found <= room:
+            for k in range(found):
+                index[offsets[i] + k] = buffer[i * room + k]
+        else:
             _cell_walk(x[i], coords[i], x, radius2, start, order, shape, periodic, period, active, index, offsets[i])
     return offsets, index
+
+
+BUFFER_MARGIN = 1.5
+"""Room per particle in the one-walk build: this many times the neighbours a particle has on
+average, estimated from the particles per cell (see ``_room``)."""
+
+
+def _room(cells: CellList, n: int) -> int:
+    """Buffer slots per particle: the mean particles in a particle's 3^D cells times the share
+    of the search ball in them (pi/9 in 2D, 4 pi/81 in 3D, 2/3 in 1D), with a margin; the few
+    particles beyond it (a crowd at a wall) walk twice. At most 2^26 / n slots (int32: 256 MB)."""
+    dim = cells.shape.shape[0]
+    occupied = np.diff(cells.start)
+    per_cell = float((occupied.astype(float) ** 2).sum() / max(n, 1))  # as a particle sees it
+    ball = {1: 2.0 / 3.0, 2: np.pi / 9.0, 3: 4.0 * np.pi / 81.0}[dim]
+    room = int(BUFFER_MARGIN * per_cell * 3**dim * ball) + 1
+    return max(1, min(room, 2**26 // max(n, 1)))
 
 
 def _check_period(radius: float, period: np.ndarray) -> None:
@@ -205,11 +235,12 @@ def cell_list_neighbours(x: np.ndarray, radius: float, lower: np.ndarray, period
     _check_period(radius, period)
     cells = build_cells(x, radius, lower, period)
     periodic = period > 0
+    room = _room(cells, x.shape[0])
     if not periodic.any():
         return _cell_neighbours(x, radius, cells.coords, cells.start, cells.order, cells.shape, None, None,
-                                _unless_all(active))
+                                _unless_all(active), room)
     return _cell_neighbours(x, radius, cells.coords, cells.start, cells.order, cells.shape, cells.periodic,
-                            period, _unless_all(active))
+                            period, _unless_all(active), room)
 
 
 @njit(inline="always")

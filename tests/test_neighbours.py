@@ -7,6 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from sphfw import neighbours
 from sphfw.errors import InstabilityError
 from sphfw.neighbours import (
     all_pairs,
@@ -73,6 +74,20 @@ def test_search_equals_dense_reference(name: str, dim: int) -> None:
             assert len(set(listed.tolist())) == len(listed) and i in listed
 
     check()
+
+
+@pytest.mark.parametrize("margin", [1e-3, 1.5])
+def test_a_particle_beyond_its_buffer_room_walks_again(monkeypatch: pytest.MonkeyPatch, margin: float) -> None:
+    """The cell-list search walks each particle once into ``room`` buffer slots; with a margin so
+    small that there is one slot, every particle overflows it and walks a second time into its
+    place. Both give the dense reference's pairs, in the same order."""
+    monkeypatch.setattr(neighbours, "BUFFER_MARGIN", margin)
+    x = np.random.default_rng(3).uniform(0.0, 1.0, size=(400, 2))
+    nl = build_neighbour_list(cell_list_neighbours, x, 0.1, 0.0, np.zeros(2), np.zeros(2))
+    assert as_set(list_pairs(nl, x, 0.1, np.zeros(2))) == as_set(all_pairs(x, 0.1, np.zeros(2)))
+    monkeypatch.setattr(neighbours, "BUFFER_MARGIN", 1.5)
+    again = build_neighbour_list(cell_list_neighbours, x, 0.1, 0.0, np.zeros(2), np.zeros(2))
+    assert np.array_equal(nl.index, again.index) and np.array_equal(nl.start, again.start)
 
 
 @pytest.mark.parametrize("dim", [1, 2, 3])
