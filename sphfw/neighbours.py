@@ -210,13 +210,14 @@ average, estimated from the particles per cell (see ``_room``)."""
 def _room(cells: CellList, n: int) -> int:
     """Buffer slots per particle: the mean particles in a particle's 3^D cells times the share
     of the search ball in them (pi/9 in 2D, 4 pi/81 in 3D, 2/3 in 1D), with a margin; the few
-    particles beyond it (a crowd at a wall) walk twice. At most 2^26 / n slots (int32: 256 MB)."""
+    particles beyond it (a crowd at a wall) walk twice. At most 2^25 / n slots (int32: 128 MB in
+    all, so that a million particles in 3D do not hold a quarter of a gigabyte for it)."""
     dim = cells.shape.shape[0]
     occupied = np.diff(cells.start)
     per_cell = float((occupied.astype(float) ** 2).sum() / max(n, 1))  # as a particle sees it
     ball = {1: 2.0 / 3.0, 2: np.pi / 9.0, 3: 4.0 * np.pi / 81.0}[dim]
     room = int(BUFFER_MARGIN * per_cell * 3**dim * ball) + 1
-    return max(1, min(room, 2**26 // max(n, 1)))
+    return max(1, min(room, 2**25 // max(n, 1)))
 
 
 def _check_period(radius: float, period: np.ndarray) -> None:
