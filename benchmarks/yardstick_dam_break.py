@@ -246,6 +246,16 @@ def _forces(x, v, rho, pr, c, m, moves, start, index, kern, visc, gravity, dv, d
         vsig[i] = largest
 
 
+@njit(inline="always")
+def _settle(i, x, rho, eos, pr, c, x_built):  # type: ignore[no-untyped-def]
+    """Particle i's pressure and sound speed for its new density; its squared displacement since
+    the list was built."""
+    pr[i], c[i] = _tait(rho[i], eos)
+    e0 = x[i, 0] - x_built[i, 0]
+    e1 = x[i, 1] - x_built[i, 1]
+    return e0 * e0 + e1 * e1
+
+
 @njit(parallel=True, fastmath=False, cache=True, error_model="numpy")
 def _half_step(half, x, v, rho, dv, drho, moves, v0, rho0, eos, pr, c, x_built):  # type: ignore[no-untyped-def]
     """x, v, rho to the half step from the rates at n (the old v, rho kept for the full step),
@@ -260,10 +270,7 @@ def _half_step(half, x, v, rho, dv, drho, moves, v0, rho0, eos, pr, c, x_built):
         v[i, 0] = v0[i, 0] + half * dv[i, 0]
         v[i, 1] = v0[i, 1] + half * dv[i, 1]
         rho[i] = rho0[i] + half * drho[i]
-        pr[i], c[i] = _tait(rho[i], eos)
-        e0 = x[i, 0] - x_built[i, 0]
-        e1 = x[i, 1] - x_built[i, 1]
-        largest = max(largest, e0 * e0 + e1 * e1)
+        largest = max(largest, _settle(i, x, rho, eos, pr, c, x_built))
     return largest
 
 
@@ -279,10 +286,7 @@ def _full_step(dt, half, x, v, rho, dv, drho, moves, v0, rho0, eos, pr, c, x_bui
             x[i, 0] = x[i, 0] + half * v[i, 0]
             x[i, 1] = x[i, 1] + half * v[i, 1]
         rho[i] = rho0[i] + dt * drho[i]
-        pr[i], c[i] = _tait(rho[i], eos)
-        e0 = x[i, 0] - x_built[i, 0]
-        e1 = x[i, 1] - x_built[i, 1]
-        largest = max(largest, e0 * e0 + e1 * e1)
+        largest = max(largest, _settle(i, x, rho, eos, pr, c, x_built))
     return largest
 
 

@@ -54,6 +54,26 @@ def shake(sim: Simulation, fraction: float, seed: int) -> None:
     sim.refresh()
 
 
+def sound_wave(integrator: str, steps: int, amplitude: float = 0.05, outputs: int = 1) -> dict[str, Any]:
+    """An inviscid periodic sound wave in a 1D ideal gas (gamma = 1.4, rho = p = 1, 100
+    particles, velocity amplitude ``amplitude`` c, thermal energy equation) for ``steps`` steps,
+    written ``outputs`` times along the way. Its semi-discrete equations conserve kinetic plus
+    internal energy exactly, so what drifts is the time integration's."""
+    c = np.sqrt(1.4)
+    dt = 0.25 * 0.01 / c  # below the acoustic limit cfl h / c: every step is taken at the CFL dt
+    return {
+        "scene": {"dimension": 1, "dx": 0.01, "rho0": 1.0,
+                  "fluid": [{"box": {"lower": [0.0], "upper": [1.0]}, "pressure": 1.0}],
+                  "domain": {"lower": [0.0], "upper": [1.0], "periodic": [True]}},
+        "physics": {"kernel": {"name": "quintic_spline", "h_factor": 1.0}, "density": "summation",
+                    "eos": {"name": "ideal_gas", "gamma": 1.4}, "energy": "thermal", "viscosity": "none",
+                    "initial_condition": {"name": "sound_wave", "amplitude": amplitude * c},
+                    "integrator": integrator},
+        "run": {"t_end": 2 * steps * dt, "max_steps": steps, "progress": False},
+        "output": {"every": 1.0 if outputs == 1 else steps * dt / outputs},
+    }
+
+
 def run_steps(sim: Simulation, steps: int) -> Simulation:
     for _ in range(steps):
         sim.advance()

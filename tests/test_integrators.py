@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from conftest import small_tank
-from helpers import run_steps, simulation
+from helpers import run_steps, simulation, sound_wave
 
 from sphfw.particles import FLUID, State
 from sphfw.registry import get_registry
@@ -96,22 +96,6 @@ def test_every_integrator_advances_every_evolved_field_in_the_tank(name: str, ev
     assert x[:, 0].min() > 0.0 and x[:, 0].max() < 0.5 and x[:, 1].min() > 0.0
 
 
-def _sound_wave(integrator: str, steps: int) -> dict:  # type: ignore[type-arg]
-    """An inviscid periodic sound wave in a 1D ideal gas (rho = p = 1), velocity amplitude 0.05 c."""
-    c = np.sqrt(1.4)
-    dt = 0.25 * 0.01 / c  # below the acoustic limit cfl h / c: every step is taken at the CFL dt
-    return {
-        "scene": {"dimension": 1, "dx": 0.01, "rho0": 1.0,
-                  "fluid": [{"box": {"lower": [0.0], "upper": [1.0]}, "pressure": 1.0}],
-                  "domain": {"lower": [0.0], "upper": [1.0], "periodic": [True]}},
-        "physics": {"kernel": {"name": "quintic_spline", "h_factor": 1.0}, "density": "summation",
-                    "eos": {"name": "ideal_gas", "gamma": 1.4}, "energy": "thermal", "viscosity": "none",
-                    "initial_condition": {"name": "sound_wave", "amplitude": 0.05 * c}, "integrator": integrator},
-        "run": {"t_end": 2 * steps * dt, "max_steps": steps, "progress": False},
-        "output": {"every": 1.0},
-    }
-
-
 @pytest.mark.slow
 @pytest.mark.parametrize("name", ["symplectic", "verlet", "leapfrog"])
 def test_total_energy_of_an_inviscid_sound_wave_holds_over_ten_thousand_steps(name: str) -> None:
@@ -119,8 +103,8 @@ def test_total_energy_of_an_inviscid_sound_wave_holds_over_ten_thousand_steps(na
     # pressure work of the thermal energy equation) conserve kinetic plus internal energy
     # exactly, so the change is the integrator's: within 0.5 % over 10^4 steps. Measured: see the
     # assertion message; docs/validation.md has every integrator's drift.
-    sim = run_steps(simulation(_sound_wave(name, 10_000)), 10_000)
-    start = simulation(_sound_wave(name, 10_000)).diagnostics(0.0)["total_energy"]
+    sim = run_steps(simulation(sound_wave(name, 10_000)), 10_000)
+    start = simulation(sound_wave(name, 10_000)).diagnostics(0.0)["total_energy"]
     drift = sim.diagnostics(0.0)["total_energy"] / start - 1.0
     assert sim.state.step == 10_000
     assert abs(drift) < 0.005, drift

@@ -21,6 +21,7 @@ from helpers import (
     block_in_tension,
     shake,
     simulation,
+    sound_wave,
 )
 
 import sphfw
@@ -210,29 +211,11 @@ def test_a_tank_at_very_coarse_and_very_fine_resolution_stays_at_rest(tmp_path: 
 STEPS = 100_000
 
 
-def sound_wave(steps: int) -> dict:  # type: ignore[type-arg]
-    """A periodic 1D sound wave in an ideal gas (gamma = 1.4, rho = p = 1, 100 particles,
-    velocity amplitude 10^-4 c, no viscosity, thermal energy equation) for ``steps`` steps. At
-    this amplitude the wave would steepen into a shock only after 1/(((gamma + 1)/2) k u0) =
-    1100 s, five times the run's 211 s, so the semi-discrete equations conserve its energy
-    exactly and any drift is the time integration's and the round-off's."""
-    c = math.sqrt(1.4)
-    dt = 0.25 * 0.01 / c  # cfl h / c with h = dx (quintic spline)
-    return {
-        "scene": {"dimension": 1, "dx": 0.01, "rho0": 1.0,
-                  "fluid": [{"box": {"lower": [0.0], "upper": [1.0]}, "pressure": 1.0}],
-                  "domain": {"lower": [0.0], "upper": [1.0], "periodic": [True]}},
-        "physics": {"kernel": {"name": "quintic_spline", "h_factor": 1.0}, "density": "summation",
-                    "eos": {"name": "ideal_gas", "gamma": 1.4}, "energy": "thermal", "viscosity": "none",
-                    "initial_condition": {"name": "sound_wave", "amplitude": 1e-4 * c, "wavelength": 1.0},
-                    "integrator": "symplectic"},
-        "run": {"t_end": 2 * steps * dt, "max_steps": steps, "progress": False},
-        "output": {"every": steps * dt / 20},
-    }
-
-
 def test_a_hundred_thousand_steps_conserve_mass_momentum_and_energy(tmp_path: Path) -> None:
-    """10^5 symplectic steps of the sound wave. Mass is a sum of constant masses: exact.
+    """10^5 symplectic steps of helpers.sound_wave at velocity amplitude 10^-4 c. At this
+    amplitude the wave would steepen into a shock only after 1/(((gamma + 1)/2) k u0) = 1100 s,
+    five times the run's 211 s, so the semi-discrete equations conserve its energy exactly and
+    any drift is the time integration's and the round-off's. Mass is a sum of constant masses: exact.
     Momentum: the pair forces cancel to round-off (measured 4e-15; the wave's sum m |v| is
     7.5e-5). Total energy: measured to drift by 1.3e-12 of itself, linearly: round-off, as
     e_i ~ 2.5 gains dt de_i/dt ~ 1e-9 a step and each step rounds at ~1e-16 of E, ~1e-11 over
@@ -240,7 +223,8 @@ def test_a_hundred_thousand_steps_conserve_mass_momentum_and_energy(tmp_path: Pa
     own acoustic energy sum m (|v|^2 + c^2 (rho/rho0 - 1)^2) / 2 is checked too, at every
     snapshot: measured within 2e-4 of its start; the bound, 1 %, fails a wave that grows (an
     instability) or is damped by the time integration."""
-    sphfw.run(sphfw.config.resolve(sound_wave(STEPS)), tmp_path, progress=False)
+    sphfw.run(sphfw.config.resolve(sound_wave("symplectic", STEPS, amplitude=1e-4, outputs=20)), tmp_path,
+              progress=False)
     assert_finite_output(tmp_path)
     run = sphfw.open_run(tmp_path)
     diagnostics = run.diagnostics
