@@ -478,6 +478,7 @@ def map_report(outdir: Path, axis: str) -> tuple[Path, Path]:
     with xr.open_dataset(path, engine="h5netcdf") as data:
         data = data.load()
     table = stability_map(data, axis)
+    data = data.sortby(axis)  # the figure's columns in the order of the table's values
     markdown = outdir / "stability.md"
     with atomic_path(markdown) as tmp:
         tmp.write_text(map_markdown(table), encoding="utf-8")

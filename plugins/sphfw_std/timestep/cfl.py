@@ -33,7 +33,7 @@ def signal_speed(i, j, r, w, xij, vij, gradw, h, params):  # type: ignore[no-unt
     return abs(mu(r, xij, vij, 0.5 * (h[i] + h[j])))
 
 
-@njit(parallel=True, cache=True)
+@njit(parallel=True, cache=True, error_model="numpy")  # h/0 is inf, as in numpy: a cold gas at rest has c = 0
 def fluid_limits(kind, h, c, vsig, dv, chunks):  # type: ignore[no-untyped-def]
     """Per chunk of particles, over the fluid: min h/(c + vsig) (dt_cv), min h/|a| (dt_f squared)
     and min h; the caller reduces the chunks (a prange loop reduces only sums; ``chunks`` comes
