@@ -1,6 +1,7 @@
 """Build a scene from a resolved config, evaluate the compiled passes, and run the time loop."""
 from __future__ import annotations
 
+import functools
 import logging
 from dataclasses import dataclass, field
 from typing import Any
@@ -540,9 +541,10 @@ class Simulation:
     health: Health | None = None
     """The checks of ``run.health``, set up by ``from_config`` once the first rates exist."""
 
-    @property
+    @functools.cached_property
     def diffusivity(self) -> float:
-        """The largest diffusion coefficient of the chosen plugins (viscosity, conduction)."""
+        """The largest diffusion coefficient of the chosen plugins (viscosity, conduction): a
+        property of the plugins and the scene, so found once, not every step."""
         return max(plugin.diffusivity(self.ctx) for plugin in self.cfg.plugins.values())
 
     @classmethod
