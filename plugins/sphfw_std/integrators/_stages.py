@@ -8,8 +8,9 @@ import numpy as np
 
 
 def current_rates(state: Any) -> dict[str, np.ndarray]:
-    """A copy of every evolved field's rate for the current fields (x's rate is the current velocity)."""
-    return {name: state.rate_of(name).copy() for name in state.evolved}
+    """A copy of every evolved field's rate for the current fields (x's rate is the current velocity,
+    a new array already)."""
+    return {name: state.rate_of(name) if name == "x" else state.rate_of(name).copy() for name in state.evolved}
 
 
 def set_stage(state: Any, start: dict[str, np.ndarray], steps: list[tuple[float, dict[str, np.ndarray]]],

@@ -26,13 +26,12 @@ class Leapfrog(IntegratorPlugin):
 
     def step(self, state: Any, dt: float, evaluate: Callable[[Any], None]) -> None:
         rates = current_rates(state)
-        start = state.copy_evolved()
         kicked = tuple(name for name in state.evolved if name != "x")
         if all(MEMORY + name in state.memory for name in kicked):
             set_stage(state, {name: state.memory[MEMORY + name] for name in kicked}, [(dt, rates)], kicked)
-        else:
-            set_stage(state, start, [(0.5 * dt, rates)], kicked)
-        state.fields["x"][:] = start["x"] + dt * state.rate_of("x")  # drift with v^(n+1/2)
+        else:  # the first step: phi^(1/2) = phi^0 + dt/2 F^0, in place
+            set_stage(state, state.fields, [(0.5 * dt, rates)], kicked)
+        state.fields["x"] += dt * state.rate_of("x")  # drift with v^(n+1/2)
         for name in kicked:
             state.memory[MEMORY + name] = state.fields[name].copy()
-        set_stage(state, state.copy_evolved(), [(0.5 * dt, rates)], kicked)  # predicted to t^(n+1)
+        set_stage(state, state.fields, [(0.5 * dt, rates)], kicked)  # predicted to t^(n+1), in place
