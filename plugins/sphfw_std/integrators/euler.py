@@ -21,4 +21,4 @@ class Euler(IntegratorPlugin):
     default_cfl = 0.075
 
     def step(self, state: Any, dt: float, evaluate: Callable[[Any], None]) -> None:
-        set_stage(state, state.copy_evolved(), [(dt, current_rates(state))])
+        set_stage(state, state.fields, [(dt, current_rates(state))])  # in place

@@ -29,11 +29,11 @@ class TVDRungeKutta3(IntegratorPlugin):
         start = state.copy_evolved()
         set_stage(state, start, [(dt, current_rates(state))])
         evaluate(state)
-        first = state.copy_evolved()
+        first = state.fields  # read into the new arrays of the next stage before it is written
         second = {name: 0.75 * start[name] + 0.25 * first[name] for name in state.evolved}
         set_stage(state, second, [(0.25 * dt, current_rates(state))])
         evaluate(state)
-        last = state.copy_evolved()
+        last = state.fields
         third = {name: start[name] / 3.0 + 2.0 / 3.0 * last[name] for name in state.evolved}
         set_stage(state, third, [(2.0 / 3.0 * dt, current_rates(state))])
 
