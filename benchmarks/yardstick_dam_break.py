@@ -40,8 +40,8 @@ Physics, per step (sphfw's default scheme for this config, term for term):
 * time step dt = 0.25 min(min_i h / (c_i + max_j |mu_ij|), min_i sqrt(h / |a_i|)) over the
   fluid (Monaghan 1992 eq 7.6; Monaghan & Kos 1999).
 
-Neighbour search as sphfw does it: a cell list (cells of the search radius, counting sort)
-builds a Verlet list with a skin of 0.1 of the support radius, walked by every evaluation
+Neighbour search as sphfw does it: a cell list (cells a third of the search radius across,
+counting sort, walked row by row) builds a Verlet list with a skin of 0.1 of the support radius, walked by every evaluation
 until twice the largest displacement since the build reaches the skin (checked before every
 evaluation); every 20 steps the particles are re-sorted by cell (cells of the support radius)
 and the list rebuilt. The cells, their stencil order and the arithmetic of every pair term are
@@ -93,6 +93,11 @@ SKIN_FRACTION = 0.1
 """Verlet skin over the support radius (sphfw's run.neighbour_skin)."""
 SORT_EVERY = 20
 """Steps between re-sorts by cell (sphfw.simulation.SORT_EVERY)."""
+CELL_REACH = 3
+"""The search's cells are a third of its radius across (sphfw.neighbours.CELL_REACH)."""
+ROOM = 48
+"""Buffer slots per particle in the list build: twice the about 24 neighbours of a particle
+inside the fluid; the rare particle with more walks twice."""
 FLUID = 0
 """sphfw.particles.FLUID, the kind code of fluid particles."""
 
@@ -132,44 +137,47 @@ def _cells(x, radius):  # type: ignore[no-untyped-def]
 
 
 @njit(inline="always")
-def _walk(i, x, radius2, coords, start, order, shape, index, slot):  # type: ignore[no-untyped-def]
-    """Count the neighbours of i (itself left out) in the 3x3 cells around its own, in sphfw's
-    stencil order (first axis fastest) so that pair sums add up in the same order; write them
-    to index[slot:] unless index is None."""
+def _walk(i, x, radius2, coords, start, order, shape, index, slot, room):  # type: ignore[no-untyped-def]
+    """Count the neighbours of i (itself left out) in the 7x7 cells of a third of the radius
+    around its own, row by row (a row of cells along the second axis is one run of the sorted
+    particles), in sphfw's order so that pair sums add up in the same order; write the first
+    ``room`` of them to index[slot:]."""
     found = 0
-    for o1 in range(-1, 2):
-        c1 = coords[i, 1] + o1
-        if c1 < 0 or c1 >= shape[1]:
-            continue
-        for o0 in range(-1, 2):
-            c0 = coords[i, 0] + o0
-            if c0 < 0 or c0 >= shape[0]:
-                continue
-            cell = c0 * shape[1] + c1
-            for k in range(start[cell], start[cell + 1]):
-                j = order[k]
-                d0 = x[i, 0] - x[j, 0]
-                d1 = x[i, 1] - x[j, 1]
-                if j != i and d0 * d0 + d1 * d1 < radius2:
-                    if index is not None:
-                        index[slot + found] = j
-                    found += 1
+    lo1 = max(coords[i, 1] - CELL_REACH, 0)
+    hi1 = min(coords[i, 1] + CELL_REACH, shape[1] - 1)
+    for c0 in range(max(coords[i, 0] - CELL_REACH, 0), min(coords[i, 0] + CELL_REACH, shape[0] - 1) + 1):
+        row = c0 * shape[1]
+        for k in range(start[row + lo1], start[row + hi1 + 1]):
+            j = order[k]
+            d0 = x[i, 0] - x[j, 0]
+            d1 = x[i, 1] - x[j, 1]
+            if j != i and d0 * d0 + d1 * d1 < radius2:
+                if found < room:
+                    index[slot + found] = j
+                found += 1
     return found
 
 
 @njit(parallel=True, fastmath=False, cache=True, error_model="numpy")
 def _verlet_list(x, radius):  # type: ignore[no-untyped-def]
-    """CSR Verlet list of the pairs closer than ``radius``: count, then fill (no locks)."""
-    coords, start, order, shape = _cells(x, radius)
+    """CSR Verlet list of the pairs closer than ``radius``: one walk into ROOM slots per
+    particle, then copied into place; a particle with more walks again into its place."""
+    coords, start, order, shape = _cells(x, radius / CELL_REACH)
     n = x.shape[0]
     radius2 = radius * radius
     counts = np.zeros(n + 1, dtype=np.int64)
+    buffer = np.empty(n * ROOM, dtype=np.int32)
     for i in prange(n):
-        counts[i + 1] = _walk(i, x, radius2, coords, start, order, shape, None, 0)
+        counts[i + 1] = _walk(i, x, radius2, coords, start, order, shape, buffer, i * ROOM, ROOM)
     offsets = np.cumsum(counts)
     index = np.empty(offsets[-1], dtype=np.int64)
     for i in prange(n):
-        _walk(i, x, radius2, coords, start, order, shape, index, offsets[i])
+        found = counts[i + 1]
+        if found <= ROOM:
+            for k in range(found):
+                index[offsets[i] + k] = buffer[i * ROOM + k]
+        else:
+            _walk(i, x, radius2, coords, start, order, shape, index, offsets[i], found)
     return offsets, index
 
 

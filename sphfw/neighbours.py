@@ -1,7 +1,9 @@
-"""Neighbour search: cell lists with cells of the search radius, then Verlet lists.
+"""Neighbour search: cell lists, then Verlet lists.
 
 Cell lists (review section 2.4: particles binned in cells of the kernel support, each looking
-only into the 3^D adjacent cells) find the pairs within the support radius plus a skin; the
+only into the 3^D adjacent cells; here cells a third of the support across, each looking into
+the 7^D around it, row by row, which tests fewer far candidates) find the pairs within the
+support radius plus a skin; the
 resulting Verlet list serves every pass of every evaluation until some particle has moved far
 enough to miss a pair, so the cell walk, which costs as much as the physics, is paid once every
 few steps. Along a periodic axis the cells wrap around and distances are minimum images. A
@@ -24,13 +26,18 @@ MAX_CELLS_PER_PARTICLE = 64
 """A grid with more cells than this per particle (beyond ``FREE_CELLS``) means particles have
 flown far apart: the grid's memory would grow without bound."""
 FREE_CELLS = 2**22
-"""Cells any grid may have (32 MB of cell offsets), however few the particles."""
+"""Cells of the search radius any grid may have, however few the particles."""
+CELL_REACH = 3
+"""The searches' cells are this many times smaller than the search radius across, so that the
+cells walked (2 CELL_REACH + 1 along each axis) hug the search ball: at 1 the 3^D cells hold
+2.9 (2D) to 6.4 (3D) times the particles within the radius, at 3 1.7 and 3.0 times."""
 
 
 @dataclass
 class CellList:
     origin: np.ndarray  # (D,) lower corner of cell (0, ..., 0)
-    size: np.ndarray  # (D,) cell side per axis: at least the search radius
+    size: np.ndarray  # (D,) cell side per axis: at least the search radius / reach
+    reach: int  # a particle's neighbours lie within this many cells of its own along each axis
     shape: np.ndarray  # (D,) int64 number of cells per axis
     periodic: np.ndarray  # (D,) bool: the cells of this axis wrap around
     coords: np.ndarray  # (N, D) int64 cell of each particle
@@ -88,8 +95,8 @@ def _no_period(dim: int) -> np.ndarray:
 
 
 def build_cells(x: np.ndarray, radius: float, lower: np.ndarray | None = None,
-                period: np.ndarray | None = None) -> CellList:
-    """Cell list of positions ``x`` (N, D) with cells no smaller than ``radius``.
+                period: np.ndarray | None = None, reach: int = 1) -> CellList:
+    """Cell list of positions ``x`` (N, D) with cells no smaller than ``radius / reach``.
 
     Along an axis with ``period[d] > 0`` the grid spans [lower[d], lower[d] + period[d]) in a
     whole number of cells and wraps around; elsewhere it spans the particles.
@@ -100,54 +107,73 @@ def build_cells(x: np.ndarray, radius: float, lower: np.ndarray | None = None,
     if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
         raise InstabilityError("non-finite particle position found while building the cell list")
     periodic = period > 0
-    shape = np.floor((hi - lo) / radius).astype(np.int64) + 1
-    size = np.full(dim, float(radius))
+    side = radius / reach
+    shape = np.floor((hi - lo) / side).astype(np.int64) + 1
+    size = np.full(dim, float(side))
     origin = lo.copy()
     if periodic.any():
         assert lower is not None
-        shape[periodic] = np.maximum(np.floor(period[periodic] / radius), 1).astype(np.int64)
+        shape[periodic] = np.maximum(np.floor(period[periodic] / side), 1).astype(np.int64)
         size[periodic] = period[periodic] / shape[periodic]
         origin[periodic] = np.asarray(lower, dtype=float)[periodic]
-    if float(np.prod(shape.astype(float))) > MAX_CELLS_PER_PARTICLE * x.shape[0] + FREE_CELLS:
+    if float(np.prod(shape.astype(float))) > (MAX_CELLS_PER_PARTICLE * x.shape[0] + FREE_CELLS) * reach**dim:
         raise InstabilityError(
             f"particles spread over {np.round(hi - lo, 3).tolist()} m, more than "
             f"{MAX_CELLS_PER_PARTICLE} kernel-support cells per particle: particles have flown away"
         )
     coords, start, order = _sort_by_cell(x, origin, size, shape, periodic)
-    return CellList(origin, size, shape, periodic, coords, start, order)
+    return CellList(origin, size, reach, shape, periodic, coords, start, order)
 
 
 @njit(inline="always")
-def _stencil_cell(cell_of_point, s, shape, periodic):
-    """Linear index of the s-th of the 3^D cells around the cell ``cell_of_point`` (D cell
-    coordinates), or -1 if there is none.
+def _visited(n, reach, wraps):
+    """Cells visited along an axis of ``n`` cells: 2 reach + 1 around a particle's, or all of
+    them once along a periodic axis too short for that (so that no pair is found twice)."""
+    return n if wraps and n <= 2 * reach else 2 * reach + 1
 
-    On a periodic axis of one or two cells, offsets that wrap onto a cell already visited are
-    skipped, so that no pair is found twice.
-    """
-    dim = cell_of_point.shape[0]
-    cell = 0
-    for d in range(dim):
-        offset = s // 3**d % 3 - 1
-        c = cell_of_point[d] + offset
-        if periodic is not None and periodic[d]:
-            if offset != 0 and shape[d] <= 2 and (offset == -1 or shape[d] == 1):
-                return -1
-            c = c % shape[d]
-        elif c < 0 or c >= shape[d]:
-            return -1
-        cell = cell * shape[d] + c
-    return cell
+
+@njit(inline="always")
+def _visited_cell(c, m, n, reach, wraps):
+    """Coordinate of the m-th cell visited around cell c along an axis, or -1 off the grid."""
+    if wraps:
+        return m if n <= 2 * reach else (c - reach + m) % n
+    c = c - reach + m
+    return c if 0 <= c < n else -1
+
+
+@njit(inline="always")
+def _row_ranges(c, n, reach, wraps):
+    """The cells visited around cell c along the last axis as up to two inclusive ranges
+    (a0..b0, a1..b1; the second empty unless the row wraps): cells adjacent along the last axis
+    are adjacent in the cell order, so each range is one run of sorted particles."""
+    if wraps and n <= 2 * reach:
+        return 0, n - 1, 0, -1
+    lo, hi = c - reach, c + reach
+    if not wraps:
+        return max(lo, 0), min(hi, n - 1), 0, -1
+    if lo < 0:
+        return lo + n, n - 1, 0, hi
+    if hi >= n:
+        return lo, n - 1, 0, hi - n
+    return lo, hi, 0, -1
+
+
+@njit(inline="always")
+def _component2(point, x, j, d, period):
+    delta = point[d] - x[j, d]
+    if period is not None and period[d] > 0.0:
+        delta = minimum_image(delta, period[d])
+    return delta * delta
 
 
 @njit(inline="always")
 def _close(point, x, j, radius2, period):
-    r2 = 0.0
-    for d in range(x.shape[1]):
-        delta = point[d] - x[j, d]
-        if period is not None and period[d] > 0.0:
-            delta = minimum_image(delta, period[d])
-        r2 += delta * delta
+    # the axes spelled out, not looped over: the search's innermost test, 8 % faster so
+    r2 = _component2(point, x, j, 0, period)
+    if x.shape[1] > 1:
+        r2 += _component2(point, x, j, 1, period)
+    if x.shape[1] > 2:
+        r2 += _component2(point, x, j, 2, period)
     return r2 < radius2
 
 
@@ -160,25 +186,56 @@ UNLIMITED = np.iinfo(np.int64).max
 
 
 @njit(inline="always")
-def _cell_walk(point, cell_of_point, x, radius2, start, order, shape, periodic, period, active, index, slot,
-               room=UNLIMITED):
-    """Count the particles near ``point`` (in cell ``cell_of_point``) in its 3^D cells; write the
-    first ``room`` of them to index[slot:] unless index is None."""
-    found = 0
-    for s in range(3 ** x.shape[1]):
-        cell = _stencil_cell(cell_of_point, s, shape, periodic)
-        if cell >= 0:
-            for k in range(start[cell], start[cell + 1]):
-                j = order[k]
-                if _is_active(active, j) and _close(point, x, j, radius2, period):
-                    if index is not None and found < room:
-                        index[slot + found] = j
-                    found += 1
+def _scan(point, x, radius2, period, active, order, first, last, index, slot, found, room):
+    """Test the sorted particles order[first:last] against ``point``; returns ``found`` plus
+    those within the radius, having written them on from index[slot + found] while there is room."""
+    for k in range(first, last):
+        j = order[k]
+        if _is_active(active, j) and _close(point, x, j, radius2, period):
+            if index is not None and found < room:
+                index[slot + found] = j
+            found += 1
     return found
 
 
+@njit(inline="always")
+def _cell_walk(point, cell_of_point, x, radius2, start, order, shape, reach, periodic, period, active, index,
+               slot, room=UNLIMITED):
+    """Count the particles near ``point`` (in cell ``cell_of_point``) in the cells up to ``reach``
+    away along every axis (D <= 3), row by row along the last axis; write the first ``room`` of
+    them to index[slot:] unless index is None."""
+    dim = x.shape[1]
+    found = 0
+    # the axes before the last as two nested loops (a 1-cell axis 'p' in 2D, both in 1D): rows are
+    # a few particles long, so decoding row numbers by division would cost as much as the tests
+    p, q, last = dim - 3, dim - 2, dim - 1
+    p_cells = _visited(shape[p], reach, _wraps(periodic, p)) if p >= 0 else 1
+    q_cells = _visited(shape[q], reach, _wraps(periodic, q)) if q >= 0 else 1
+    a0, b0, a1, b1 = _row_ranges(cell_of_point[last], shape[last], reach, _wraps(periodic, last))
+    for mp in range(p_cells):
+        cp = _visited_cell(cell_of_point[p], mp, shape[p], reach, _wraps(periodic, p)) if p >= 0 else 0
+        if cp < 0:
+            continue
+        for mq in range(q_cells):
+            cq = _visited_cell(cell_of_point[q], mq, shape[q], reach, _wraps(periodic, q)) if q >= 0 else 0
+            if cq < 0:
+                continue
+            row = (cp * shape[q] + cq if q >= 0 else 0) * shape[last]
+            found = _scan(point, x, radius2, period, active, order, start[row + a0], start[row + b0 + 1], index,
+                          slot, found, room)
+            if a1 <= b1:
+                found = _scan(point, x, radius2, period, active, order, start[row + a1], start[row + b1 + 1],
+                              index, slot, found, room)
+    return found
+
+
+@njit(inline="always")
+def _wraps(periodic, d):
+    return periodic is not None and d >= 0 and periodic[d]
+
+
 @njit(parallel=True, cache=True)
-def _cell_neighbours(x, radius, coords, start, order, shape, periodic, period, active, room):
+def _cell_neighbours(x, radius, coords, start, order, shape, reach, periodic, period, active, room):
     """One walk per particle, into a buffer of ``room`` slots each, then the CSR arrays filled
     from it; a particle with more neighbours than that walks again into its place. (Counting in
     one walk and filling in a second cost twice the walk.)"""
@@ -188,8 +245,8 @@ def _cell_neighbours(x, radius, coords, start, order, shape, periodic, period, a
     buffer = np.empty(n * room, dtype=np.int32)
     for i in prange(n):
         if _is_active(active, i):
-            counts[i + 1] = _cell_walk(x[i], coords[i], x, radius2, start, order, shape, periodic, period, active,
-                                       buffer, i * room, room)
+            counts[i + 1] = _cell_walk(x[i], coords[i], x, radius2, start, order, shape, reach, periodic, period,
+                                       active, buffer, i * room, room)
     offsets = np.cumsum(counts)
     index = np.empty(offsets[-1], dtype=np.int64)
     for i in prange(n):
@@ -198,7 +255,8 @@ def _cell_neighbours(x, radius, coords, start, order, shape, periodic, period, a
             for k in range(found):
                 index[offsets[i] + k] = buffer[i * room + k]
         else:
-            _cell_walk(x[i], coords[i], x, radius2, start, order, shape, periodic, period, active, index, offsets[i])
+            _cell_walk(x[i], coords[i], x, radius2, start, order, shape, reach, periodic, period, active, index,
+                       offsets[i])
     return offsets, index
 
 
@@ -208,15 +266,15 @@ average, estimated from the particles per cell (see ``_room``)."""
 
 
 def _room(cells: CellList, n: int) -> int:
-    """Buffer slots per particle: the mean particles in a particle's 3^D cells times the share
-    of the search ball in them (pi/9 in 2D, 4 pi/81 in 3D, 2/3 in 1D), with a margin; the few
-    particles beyond it (a crowd at a wall) walk twice. At most 2^25 / n slots (int32: 128 MB in
-    all, so that a million particles in 3D do not hold a quarter of a gigabyte for it)."""
+    """Buffer slots per particle: the mean particles in a particle's cell times the cells the
+    search ball covers (2 reach in 1D, pi reach^2 in 2D, 4/3 pi reach^3 in 3D), with a margin;
+    the few particles beyond it (a crowd at a wall) walk twice. At most 2^25 / n slots (int32:
+    128 MB in all, so that a million particles in 3D do not hold a quarter of a gigabyte for it)."""
     dim = cells.shape.shape[0]
     occupied = np.diff(cells.start)
     per_cell = float((occupied.astype(float) ** 2).sum() / max(n, 1))  # as a particle sees it
-    ball = {1: 2.0 / 3.0, 2: np.pi / 9.0, 3: 4.0 * np.pi / 81.0}[dim]
-    room = int(BUFFER_MARGIN * per_cell * 3**dim * ball) + 1
+    ball = {1: 2.0, 2: np.pi, 3: 4.0 * np.pi / 3.0}[dim] * cells.reach**dim
+    room = int(BUFFER_MARGIN * per_cell * ball) + 1
     return max(1, min(room, 2**25 // max(n, 1)))
 
 
@@ -234,14 +292,14 @@ def cell_list_neighbours(x: np.ndarray, radius: float, lower: np.ndarray, period
                          active: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Neighbours within ``radius`` through a cell list: O(N) for a bounded number per cell."""
     _check_period(radius, period)
-    cells = build_cells(x, radius, lower, period)
+    cells = build_cells(x, radius, lower, period, CELL_REACH)
     periodic = period > 0
     room = _room(cells, x.shape[0])
     if not periodic.any():
-        return _cell_neighbours(x, radius, cells.coords, cells.start, cells.order, cells.shape, None, None,
-                                _unless_all(active), room)
-    return _cell_neighbours(x, radius, cells.coords, cells.start, cells.order, cells.shape, cells.periodic,
-                            period, _unless_all(active), room)
+        return _cell_neighbours(x, radius, cells.coords, cells.start, cells.order, cells.shape, cells.reach, None,
+                                None, _unless_all(active), room)
+    return _cell_neighbours(x, radius, cells.coords, cells.start, cells.order, cells.shape, cells.reach,
+                            cells.periodic, period, _unless_all(active), room)
 
 
 @njit(inline="always")
@@ -257,20 +315,23 @@ def _cell_of(point, origin, size, shape, periodic):
 
 
 @njit(parallel=True, cache=True)
-def _point_neighbours(points, queried, x, radius, origin, size, shape, start, order, periodic, period, active):
+def _point_neighbours(points, queried, x, radius, origin, size, shape, reach, start, order, periodic, period,
+                      active):
     n = points.shape[0]
     radius2 = radius * radius
     counts = np.zeros(n + 1, dtype=np.int64)
     for i in prange(n):
         if queried[i]:
             cell = _cell_of(points[i], origin, size, shape, periodic)
-            counts[i + 1] = _cell_walk(points[i], cell, x, radius2, start, order, shape, periodic, period, active, None, 0)
+            counts[i + 1] = _cell_walk(points[i], cell, x, radius2, start, order, shape, reach, periodic, period,
+                                       active, None, 0)
     offsets = np.cumsum(counts)
     index = np.empty(offsets[-1], dtype=np.int64)
     for i in prange(n):
         if queried[i]:
             cell = _cell_of(points[i], origin, size, shape, periodic)
-            _cell_walk(points[i], cell, x, radius2, start, order, shape, periodic, period, active, index, offsets[i])
+            _cell_walk(points[i], cell, x, radius2, start, order, shape, reach, periodic, period, active, index,
+                       offsets[i])
     return offsets, index
 
 
@@ -280,9 +341,9 @@ def point_neighbours(points: np.ndarray, queried: np.ndarray, x: np.ndarray, rad
     ``points[i]`` (``points`` and ``x`` may differ: mirror points of wall particles and the fluid),
     in the CSR form of the searches; the other points have none."""
     _check_period(radius, period)
-    cells = build_cells(x, radius, lower, period)
-    return _point_neighbours(points, queried, x, radius, cells.origin, cells.size, cells.shape, cells.start, cells.order,
-                             cells.periodic, period, active)
+    cells = build_cells(x, radius, lower, period, CELL_REACH)
+    return _point_neighbours(points, queried, x, radius, cells.origin, cells.size, cells.shape, cells.reach,
+                             cells.start, cells.order, cells.periodic, period, active)
 
 
 def _unless_all(active: np.ndarray) -> np.ndarray | None:

@@ -57,9 +57,17 @@ def clouds(draw, dim: int):  # type: ignore[no-untyped-def]
     return np.ascontiguousarray(x), radius, period
 
 
+@pytest.fixture(params=[1, 2, 3], ids=lambda reach: f"reach{reach}")
+def cell_reach(request: pytest.FixtureRequest, monkeypatch: pytest.MonkeyPatch) -> int:
+    """The cell-list searches with cells 1, 1/2 and 1/3 of the radius across (the default is
+    ``neighbours.CELL_REACH``): periodic axes of few cells wrap differently at each."""
+    monkeypatch.setattr(neighbours, "CELL_REACH", request.param)
+    return int(request.param)
+
+
 @pytest.mark.parametrize("name", SEARCHES)
 @pytest.mark.parametrize("dim", [1, 2, 3])
-def test_search_equals_dense_reference(name: str, dim: int) -> None:
+def test_search_equals_dense_reference(name: str, dim: int, cell_reach: int) -> None:
     find = searcher(name)
 
     @settings(max_examples=40, deadline=None)
@@ -91,7 +99,7 @@ def test_a_particle_beyond_its_buffer_room_walks_again(monkeypatch: pytest.Monke
 
 
 @pytest.mark.parametrize("dim", [1, 2, 3])
-def test_point_search_finds_the_particles_near_each_queried_point(dim: int) -> None:
+def test_point_search_finds_the_particles_near_each_queried_point(dim: int, cell_reach: int) -> None:
     # the mirror points of wall particles against the fluid: query points anywhere (outside
     # the particles' grid too), only the queried ones get neighbours, inactive particles none
     @settings(max_examples=30, deadline=None)
