@@ -265,14 +265,23 @@ BUFFER_MARGIN = 1.5
 average, estimated from the particles per cell (see ``_room``)."""
 
 
+@njit(cache=True)
+def _occupancy_seen(start):  # type: ignore[no-untyped-def]
+    """Sum over cells of their particle count squared: n times the mean count of a particle's own
+    cell (one compiled pass; numpy's took a tenth of a build with cells a third of the radius)."""
+    total = 0.0
+    for k in range(start.shape[0] - 1):
+        total += float(start[k + 1] - start[k]) ** 2
+    return total
+
+
 def _room(cells: CellList, n: int) -> int:
     """Buffer slots per particle: the mean particles in a particle's cell times the cells the
     search ball covers (2 reach in 1D, pi reach^2 in 2D, 4/3 pi reach^3 in 3D), with a margin;
     the few particles beyond it (a crowd at a wall) walk twice. At most 2^25 / n slots (int32:
     128 MB in all, so that a million particles in 3D do not hold a quarter of a gigabyte for it)."""
     dim = cells.shape.shape[0]
-    occupied = np.diff(cells.start)
-    per_cell = float((occupied.astype(float) ** 2).sum() / max(n, 1))  # as a particle sees it
+    per_cell = _occupancy_seen(cells.start) / max(n, 1)
     ball = {1: 2.0, 2: np.pi, 3: 4.0 * np.pi / 3.0}[dim] * cells.reach**dim
     room = int(BUFFER_MARGIN * per_cell * ball) + 1
     return max(1, min(room, 2**25 // max(n, 1)))

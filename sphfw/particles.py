@@ -69,13 +69,17 @@ class State:
         the velocity of the fluid plus the position correction ``dx`` if a plugin gives one
         (walls keep their positions even where they carry a velocity, as a lid does)."""
         if name == "x":
-            correction = self.rates.get("dx", NO_CORRECTION)
-            return fluid_velocity(self.fields["v"], correction, self.fields["kind"])
+            return self.position_rate(self.fields["v"])
         if name == "v":
             return self.rates["dv"]
         rate = self.rate_names[name]
         # a particle term's rate is a field the evaluation writes, a force term's a pass output
         return self.rates[rate] if rate in self.rates else self.fields[rate]
+
+    def position_rate(self, v: np.ndarray) -> np.ndarray:
+        """The rate of x for velocities ``v`` (the fields' own, or a scheme's half-step ones):
+        v plus the position correction for the fluid, zero for walls."""
+        return fluid_velocity(v, self.rates.get("dx", NO_CORRECTION), self.fields["kind"])
 
     def copy_evolved(self) -> dict[str, np.ndarray]:
         return {name: self.fields[name].copy() for name in self.evolved}

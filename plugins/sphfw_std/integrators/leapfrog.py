@@ -15,7 +15,7 @@ from typing import Any
 
 from sphfw.plugin import IntegratorPlugin
 
-from ._stages import current_rates, set_stage
+from ._stages import add_scaled
 
 MEMORY = "leapfrog_half_"
 
@@ -25,13 +25,17 @@ class Leapfrog(IntegratorPlugin):
     evaluations_per_step = 1
 
     def step(self, state: Any, dt: float, evaluate: Callable[[Any], None]) -> None:
-        rates = current_rates(state)
-        kicked = tuple(name for name in state.evolved if name != "x")
-        if all(MEMORY + name in state.memory for name in kicked):
-            set_stage(state, {name: state.memory[MEMORY + name] for name in kicked}, [(dt, rates)], kicked)
-        else:  # the first step: phi^(1/2) = phi^0 + dt/2 F^0, in place
-            set_stage(state, state.fields, [(0.5 * dt, rates)], kicked)
-        state.fields["x"] += dt * state.rate_of("x")  # drift with v^(n+1/2)
+        fields = state.fields
+        kicked = [name for name in state.evolved if name != "x"]
         for name in kicked:
-            state.memory[MEMORY + name] = state.fields[name].copy()
-        set_stage(state, state.fields, [(0.5 * dt, rates)], kicked)  # predicted to t^(n+1), in place
+            half = state.memory.get(MEMORY + name)
+            if half is None:  # the first step: phi^(1/2) = phi^0 + dt/2 F^0
+                half = state.memory[MEMORY + name] = fields[name].copy()
+                add_scaled(half, half, 0.5 * dt, state.rate_of(name))
+            else:
+                add_scaled(half, half, dt, state.rate_of(name))
+        # drift with v^(n+1/2), then predict phi^(n+1) = phi^(n+1/2) + dt/2 F^n: the rates are those
+        # at t^n until the evaluation after the step, so the order of the two does not matter
+        add_scaled(fields["x"], fields["x"], dt, state.position_rate(state.memory[MEMORY + "v"]))
+        for name in kicked:
+            add_scaled(fields[name], state.memory[MEMORY + name], 0.5 * dt, state.rate_of(name))

@@ -12,6 +12,8 @@ from typing import Any
 
 from sphfw.plugin import IntegratorPlugin
 
+from ._stages import add_scaled
+
 
 class Symplectic(IntegratorPlugin):
     __doc__ = __doc__
@@ -20,11 +22,11 @@ class Symplectic(IntegratorPlugin):
     def step(self, state: Any, dt: float, evaluate: Callable[[Any], None]) -> None:
         f = state.fields
         start = state.copy_evolved()
-        for name in state.evolved:
-            f[name][:] = start[name] + 0.5 * dt * state.rate_of(name)
+        for name in state.evolved:  # x first, with v^n
+            add_scaled(f[name], start[name], 0.5 * dt, state.rate_of(name))
         evaluate(state)
-        f["v"][:] = start["v"] + dt * state.rates["dv"]
-        f["x"][:] += 0.5 * dt * state.rate_of("x")
+        add_scaled(f["v"], start["v"], dt, state.rates["dv"])
+        add_scaled(f["x"], f["x"], 0.5 * dt, state.rate_of("x"))
         for name in state.evolved:
             if name not in ("x", "v"):
-                f[name][:] = start[name] + dt * state.rate_of(name)
+                add_scaled(f[name], start[name], dt, state.rate_of(name))
