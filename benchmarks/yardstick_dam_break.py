@@ -184,13 +184,13 @@ def _verlet_list(x, radius):  # type: ignore[no-untyped-def]
 # --- physics ------------------------------------------------------------------------------
 
 @njit(inline="always")
-def _dshape(q):  # type: ignore[no-untyped-def]
-    """d f / d q of the cubic spline, written as sphfw's plugin writes it (same rounding)."""
+def _dshape_over_q(q):  # type: ignore[no-untyped-def]
+    """(d f / d q) / q of the cubic spline, written as sphfw's plugin writes it (same rounding)."""
     if q < 1.0:
-        return -3.0 * q + 2.25 * q * q
+        return -3.0 + 2.25 * q
     if q < 2.0:
         t = 2.0 - q
-        return -0.75 * t * t
+        return -0.75 * t * t / q
     return 0.0
 
 
@@ -230,7 +230,7 @@ def _forces(x, v, rho, pr, c, m, moves, start, index, kern, visc, gravity, dv, d
             if r2 >= support2:  # in the skin
                 continue
             r = np.sqrt(r2)
-            f = fac * _dshape(r * inv_h) / r if r > 0.0 else 0.0  # grad_i W_ij = f x_ij
+            f = fac * _dshape_over_q(r * inv_h)  # grad_i W_ij = f x_ij
             g0 = f * d0
             g1 = f * d1
             u0 = vi0 - v[j, 0]
@@ -241,7 +241,7 @@ def _forces(x, v, rho, pr, c, m, moves, start, index, kern, visc, gravity, dv, d
             if moving:  # walls feel no force: skip the pressure and viscous terms
                 # Monaghan's Pi_ij, zero for receding pairs through min(mu, 0) rather than a branch,
                 # as sphfw's plugin computes it (the branch is mispredicted half the time)
-                coef = -m[j] * (pr_i + pr[j]) - m[j] * (visc * (c_i + c[j]) * min(mu, 0.0) / (0.5 * (rho_i + rho[j])))
+                coef = -m[j] * (pr_i + pr[j]) - m[j] * (visc * (c_i + c[j]) * min(mu, 0.0) * (2.0 / (rho_i + rho[j])))
                 a0 += coef * g0
                 a1 += coef * g1
         if moving:
@@ -326,7 +326,7 @@ class Yardstick:
         inv_h = 1.0 / self.h
         # the constants in the groupings sphfw's compiled passes use, so every product rounds alike
         self.support = SUPPORT * self.h
-        self.kern = (SIGMA_2D * inv_h * inv_h * inv_h, inv_h, self.support * self.support, self.h,
+        self.kern = (SIGMA_2D * inv_h * inv_h * inv_h * inv_h, inv_h, self.support * self.support, self.h,
                      0.01 * self.h * self.h)
         self.visc = -ALPHA * 0.5
         self.eos = (RHO0, SOUND_SPEED * SOUND_SPEED * RHO0 / GAMMA, GAMMA, SOUND_SPEED)

@@ -38,6 +38,7 @@ from .io import write_text
 from .particles import BOUNDARY, FLUID, OUTSIDE
 from .plugin import (
     CORE_FIELDS,
+    DIRECTIONS,
     MIRROR_FIELD,
     MIRROR_MAP_FIELD,
     OPTIONAL_FIELDS,
@@ -243,8 +244,22 @@ def _pair_separation(dim: int, periodic: tuple[bool, ...], origin: str = "x") ->
     return lines + [f"xij = {_tuple('xij_{d}', dim)}"]
 
 
+UNIFORM_H = "uniform"
+"""The pair mode of a scheme whose particles all have one smoothing length for the whole run
+(no term writes or evolves h): h_ij is that one value, loaded once per pass, so that the
+compiler hoists 1/h and the support radius out of the pair loop (12 % of the dam break's force
+pass), with the same numbers as (h_i + h_j) / 2."""
+
+
 def _pair_kernel(pair_average: str) -> list[str]:
     """W_ij and the radial factor f of grad_i W_ij = f xij, for one way of pairing h_i and h_j."""
+    if pair_average == UNIFORM_H:
+        return [
+            "if r2 >= (SUPPORT * h_uniform) ** 2:",
+            "    continue",
+            "r = np.sqrt(r2)",
+            "w, f = kernel_pair(r, h_uniform, kernel_sigma)",
+        ]
     if pair_average == "mean_kernel":
         return [
             "if r2 >= (SUPPORT * max(h[i], h[j])) ** 2:",
@@ -264,7 +279,9 @@ def _pair_kernel(pair_average: str) -> list[str]:
     ]
 
 
-def _kernel_pair_function(dim: int) -> str:
+def _kernel_pair_function(dim: int, over_q: bool) -> str:
+    gradient = ("scale * inv_h * inv_h * kernel_dshape_over_q(q, DIM)" if over_q
+                else "scale * inv_h * kernel_dshape(q, DIM) / r if r > 0.0 else 0.0")
     return f'''@njit(inline="always")
 def kernel_pair(r, h, kernel_sigma):
     """W(r, h) and f with grad W = f xij."""
@@ -272,7 +289,7 @@ def kernel_pair(r, h, kernel_sigma):
     q = r * inv_h
     scale = kernel_sigma * {' * '.join(['inv_h'] * dim)}
     w = scale * kernel_shape(q, DIM)
-    f = scale * inv_h * kernel_dshape(q, DIM) / r if r > 0.0 else 0.0
+    f = {gradient}
     return w, f'''
 
 
@@ -354,9 +371,13 @@ def _vector_lines(terms: list[_BoundTerm], target: str, dim: int) -> list[str]:
     coefficient_terms = [bt for bt in terms if bt.term.dv_form == "coefficients"]
     if coefficient_terms:
         lines += [f"{target}_a{k}, {target}_b{k}, {target}_c{k} = {_term_call(bt)}" for k, bt in enumerate(coefficient_terms)]
-        for coef in "abc":
-            lines.append(f"{target}_{coef} = " + " + ".join(f"{target}_{coef}{k}" for k in range(len(coefficient_terms))))
-        lines += [f"acc_{target}{d} += {target}_a * gradw[{d}] + {target}_b * xij[{d}] + {target}_c * vij[{d}]"
+        products = []
+        for coef, direction in zip("abc", DIRECTIONS):
+            along = [k for k, bt in enumerate(coefficient_terms) if direction in bt.term.directions]
+            if along:  # the vectors no term gives a coefficient for are left out of the sum
+                lines.append(f"{target}_{coef} = " + " + ".join(f"{target}_{coef}{k}" for k in along))
+                products.append((coef, direction))
+        lines += [f"acc_{target}{d} += " + " + ".join(f"{target}_{coef} * {direction}[{d}]" for coef, direction in products)
                   for d in range(dim)]
     for k, bt in enumerate(bt for bt in terms if bt.term.dv_form == "vector"):
         lines.append(f"{target}_vector{k} = {_term_call(bt)}")
@@ -414,6 +435,7 @@ def _sum_pass(plan: PassPlan, shape: LoopShape, families: list[str]) -> str:
         store += [f"    {SCRATCH_PREFIX}{t}[i{e}] = {acc}" for e, acc in zip(entries, accs)]
     body = [
         "n = x.shape[0]",
+        *_uniform_h(shape),
         "for i in prange(n):",
         *_skip_inert(shape.walls_in_sums, kept, _walls_only(plan.terms)),
         *init,
@@ -423,6 +445,10 @@ def _sum_pass(plan: PassPlan, shape: LoopShape, families: list[str]) -> str:
     ]
     outputs = [SCRATCH_PREFIX + t for t in plan.targets]
     return _signature(plan.name, outputs, families, [], shape.fields) + "\n" + textwrap.indent("\n".join(body), "    ")
+
+
+def _uniform_h(shape: LoopShape) -> list[str]:
+    return ["h_uniform = h[0] if n > 0 else 1.0"] if shape.pair_average == UNIFORM_H else []
 
 
 def _particle_pass(plan: PassPlan, shape: LoopShape, families: list[str]) -> str:
@@ -460,6 +486,7 @@ def _force_pass(plan: PassPlan, shape: LoopShape, families: list[str]) -> str:
     moved += [f"        {t}[i, {d}] = acc_{t}{d}" for t in vectors[1:] for d in range(dim)]
     lines = [
         "n = x.shape[0]",
+        *_uniform_h(shape),
         "for i in prange(n):",
         *_skip_inert(shape.walls_in_sums, zero_rates),
         "    i_moves = kind[i] == FLUID",
@@ -515,8 +542,11 @@ def _package_sources(funcs: list[Any]) -> list[str]:
     return texts
 
 
-def generate(plugins: dict[str, Plugin], dimension: int, periodic: tuple[bool, ...] = ()) -> SchemeSource:
-    """Write the source of the compiled passes for this plugin choice, dimension and periodic axes."""
+def generate(plugins: dict[str, Plugin], dimension: int, periodic: tuple[bool, ...] = (),
+             one_h: bool = False) -> SchemeSource:
+    """Write the source of the compiled passes for this plugin choice, dimension and periodic axes;
+    ``one_h``: the scene starts with one smoothing length for every particle (the passes then
+    use it as a constant unless a term changes h)."""
     kernel = plugins["kernel"]
     boundary = plugins["boundary"]
     smoothing = plugins.get("smoothing_length")
@@ -524,6 +554,8 @@ def generate(plugins: dict[str, Plugin], dimension: int, periodic: tuple[bool, .
     walls_in_sums = boundary.walls_in_sums
     pair_average = smoothing.pair_average if isinstance(smoothing, SmoothingLengthPlugin) else "mean_h"
     terms, fields = _collect_terms(plugins, dimension)
+    if one_h and not any("h" in bt.term.writes or bt.term.rate_of == "h" for bt in terms):
+        pair_average = UNIFORM_H
     if not walls_in_sums and any(bt.term.pairs in ("wall_fluid", "mirror_fluid") for bt in terms):
         raise ValueError("wall_fluid and mirror_fluid terms need a boundary plugin whose walls take part in the sums")
     shape = LoopShape(dimension, tuple(periodic) or (False,) * dimension, pair_average, walls_in_sums, fields)
@@ -531,8 +563,10 @@ def generate(plugins: dict[str, Plugin], dimension: int, periodic: tuple[bool, .
     passes, periodic_passes = _plan(terms)
 
     imports = []
-    funcs = [kernel.shape, kernel.dshape] + [bt.term.func for bt in terms]
-    for alias, func in [("kernel_shape", kernel.shape), ("kernel_dshape", kernel.dshape)] + [(bt.alias, bt.term.func) for bt in terms]:
+    gradient = ("kernel_dshape_over_q", kernel.dshape_over_q) if kernel.dshape_over_q else ("kernel_dshape", kernel.dshape)
+    kernel_functions = [("kernel_shape", kernel.shape), gradient]
+    funcs = [func for _, func in kernel_functions] + [bt.term.func for bt in terms]
+    for alias, func in kernel_functions + [(bt.alias, bt.term.func) for bt in terms]:
         py = getattr(func, "py_func", func)
         imports.append(f"from {py.__module__} import {py.__name__} as {alias}")
     choice = "\n".join(f"  {family}: {type(plugins[family]).__module__}.{type(plugins[family]).__name__}" for family in FAMILIES if family in plugins)
@@ -560,7 +594,7 @@ OUTSIDE = {OUTSIDE}
 SUPPORT = {float(kernel.support)!r}
 '''
     all_passes = passes + [p for plans in periodic_passes.values() for p in plans]
-    parts = [header, _kernel_pair_function(dimension), *(_pass_source(p, shape, families) for p in all_passes)]
+    parts = [header, _kernel_pair_function(dimension, kernel.dshape_over_q is not None), *(_pass_source(p, shape, families) for p in all_passes)]
     source = "\n\n\n".join(p.strip("\n") for p in parts if p) + "\n"
     deps = _package_sources(funcs)
     digest = hashlib.sha256()
@@ -580,9 +614,10 @@ class CompiledScheme:
     source: SchemeSource
 
 
-def load_scheme(plugins: dict[str, Plugin], dimension: int, periodic: tuple[bool, ...] = ()) -> CompiledScheme:
+def load_scheme(plugins: dict[str, Plugin], dimension: int, periodic: tuple[bool, ...] = (),
+                one_h: bool = False) -> CompiledScheme:
     """Generate (or reuse) the scheme's module file and import it; numba compiles on first call."""
-    source = generate(plugins, dimension, periodic)
+    source = generate(plugins, dimension, periodic, one_h)
     name = f"sphfw_scheme_{source.key}"
     path = cache_root() / name / f"{name}.py"
     if name in sys.modules:

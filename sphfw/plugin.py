@@ -61,6 +61,9 @@ Pairs = Literal["interior", "fluid_wall", "wall_fluid", "mirror_fluid"]
 Particles = Literal["all", "wall"]
 Reduction = Literal["sum", "max"]
 MomentumForm = Literal["coefficients", "vector"]
+Direction = Literal["gradw", "xij", "vij"]
+DIRECTIONS: tuple[Direction, ...] = ("gradw", "xij", "vij")
+"""The vectors of the coefficients form dv_i += a gradw + b xij + c vij, in the order of (a, b, c)."""
 
 CORE_FIELDS = ("x", "v", "rho", "p", "c", "m", "h", "kind")
 """Per-particle arrays every scheme has. ``kind`` is 0 for fluid, 1 for boundary, 2 outside."""
@@ -149,6 +152,12 @@ class Term:
     form of every central pair force, added up before one update); ``"vector"`` returns the
     tuple to add, of at least D entries (a stress tensor contracted with gradw; entries beyond D are
     ignored, so one padded 3-tuple serves every dimension)."""
+    directions: tuple[Direction, ...] = DIRECTIONS
+    """For a ``dv`` or ``dx`` term in the coefficients form: the vectors whose coefficients it may
+    return non-zero (a pressure force: ``("gradw",)``, a laminar viscosity: ``("vij",)``). The
+    pair loop multiplies only those: to the compiler 0.0 * x is not 0 (x may be NaN or -0), so
+    products by a zero coefficient would cost 7 % of the dam break's force pass. A term must return
+    0.0 for the vectors it leaves out (``tests/test_term_directions.py`` checks every plugin's)."""
     particles: Particles = "all"
     """For a ``particle`` term: ``"wall"`` runs it for wall particles only (a wall state
     extrapolated from the fluid), ``"all"`` for every particle in the run."""
@@ -172,6 +181,10 @@ class Term:
             raise ValueError(f"term {self.func}: rate_of needs a scalar force-stage target")
         if self.rate_of and self.stage == "particle" and len(self.writes) != 1:
             raise ValueError(f"term {self.func}: a particle term with rate_of writes exactly the rate")
+        if self.directions != DIRECTIONS and (self.target not in VECTOR_RATES or self.dv_form != "coefficients"):
+            raise ValueError(f"term {self.func}: directions apply to {VECTOR_RATES} terms in the coefficients form")
+        if not self.directions or len(set(self.directions)) != len(self.directions):
+            raise ValueError(f"term {self.func}: directions must name each of {DIRECTIONS} at most once, and one at least")
         if self.dv_form == "vector" and self.target not in VECTOR_RATES:
             raise ValueError(f"term {self.func}: dv_form applies to the vector targets {VECTOR_RATES} only")
         if self.pairs in ("wall_fluid", "mirror_fluid") and self.stage != "sum":
@@ -272,13 +285,18 @@ class KernelPlugin(Plugin):
 
     ``shape(q, dim)`` and ``dshape(q, dim)`` (its derivative in q) are module-level ``@njit``
     functions, set on the class with ``staticmethod`` (a numba dispatcher would otherwise bind
-    as a method); ``normalisation(dim)`` returns sigma_D.
+    as a method); ``normalisation(dim)`` returns sigma_D. A kernel may also give
+    ``dshape_over_q(q, dim)``, dshape(q) / q in a form without the division (finite at q = 0,
+    as for every kernel with dshape(0) = 0): the pair loops then take grad W =
+    sigma_D / h^(D+2) dshape_over_q(q) x_ij, one division fewer per pair than
+    sigma_D / h^(D+1) dshape(q) / r x_ij.
     """
 
     family = "kernel"
     support: ClassVar[float] = 2.0
     shape: ClassVar[Callable[..., float]]
     dshape: ClassVar[Callable[..., float]]
+    dshape_over_q: ClassVar[Callable[..., float] | None] = None
 
     def normalisation(self, dim: int) -> float:
         raise NotImplementedError

@@ -429,7 +429,9 @@ def prepare(cfg: ResolvedConfig) -> tuple[State, Evaluator, SceneContext]:
     fields = build_particles(cfg, ctx)
     plugins = cfg.plugins
     period = np.asarray(ctx.period, dtype=float)
-    scheme = load_scheme(plugins, ctx.dimension, tuple(bool(length > 0) for length in period))
+    h = fields["h"]
+    scheme = load_scheme(plugins, ctx.dimension, tuple(bool(length > 0) for length in period),
+                         one_h=bool(h.size) and bool(np.all(h == h[0])))
     kernel = plugins["kernel"]
     search = plugins["neighbour_search"]
     assert isinstance(kernel, KernelPlugin) and isinstance(search, NeighbourSearchPlugin)

@@ -30,13 +30,16 @@ def knots(kernel) -> list[float]:  # type: ignore[no-untyped-def]
 
 def w_and_gradw(kernel, xij: np.ndarray, h: float, dim: int) -> tuple[float, np.ndarray]:  # type: ignore[no-untyped-def]
     """W_ij and grad_i W_ij as the assembler forms them (sphfw/assembly.py):
-    W = sigma/h^D shape(q), grad W = sigma/h^D dshape(q)/h x_ij/r, q = r/h."""
+    W = sigma/h^D shape(q), grad W = sigma/h^D dshape(q)/h x_ij/r, q = r/h, or
+    sigma/h^(D+2) dshape_over_q(q) x_ij for a kernel that gives dshape_over_q."""
     r = math.sqrt(float(np.dot(xij, xij)))
     q = r / h
     if q >= kernel.support:
         return 0.0, np.zeros(dim)
     scale = kernel.normalisation(dim) / h**dim
     w = scale * kernel.shape(q, dim)
+    if kernel.dshape_over_q is not None:
+        return w, scale / h**2 * kernel.dshape_over_q(q, dim) * xij
     f = scale / h * kernel.dshape(q, dim) / r if r > 0.0 else 0.0
     return w, f * xij
 
@@ -80,6 +83,20 @@ def test_kernel_derivative_matches_finite_differences(name: str, dim: int) -> No
         # Central differences, kept away from knots and from the truncation (where the Gaussian
         # jumps): error O(eps^2) from truncation, O(1e-16 f / eps) from round-off.
         assert kernel.dshape(q, dim) == pytest.approx(fd, abs=1e-6), f"{name} {dim}D at q={q}"
+
+
+@pytest.mark.parametrize("dim", DIMS)
+@pytest.mark.parametrize("name", [k for k in KERNELS if make(k).dshape_over_q is not None])
+def test_dshape_over_q_is_the_derivative_over_q(name: str, dim: int) -> None:
+    # the division-free form the pair loops use instead of dshape(q) / r, where a kernel gives
+    # it: the same numbers to round-off (a few ulps of the polynomials), finite at q = 0, zero
+    # beyond the support
+    kernel = make(name)
+    for q in np.linspace(1e-3, kernel.support * 1.2, 401):
+        assert kernel.dshape_over_q(q, dim) == pytest.approx(kernel.dshape(q, dim) / q, rel=1e-12, abs=1e-300), \
+            f"{name} {dim}D at q={q}"
+    assert math.isfinite(kernel.dshape_over_q(0.0, dim))
+    assert kernel.dshape_over_q(0.0, dim) == pytest.approx(kernel.dshape(1e-7, dim) / 1e-7, rel=1e-5)
 
 
 @pytest.mark.parametrize("name", KERNELS)

@@ -37,7 +37,7 @@ class LiuVirtual(DynamicParticles):
     Parameters = MonaghanRepulsiveParameters
 
     def terms(self) -> list[Term]:
-        return [Term(stage="force", func=acceleration, target="dv", pairs="fluid_wall")]
+        return [Term(stage="force", func=acceleration, target="dv", pairs="fluid_wall", directions=("xij",))]
 
     def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
         return repulsive_parameters(self.params, ctx, default_r0=ctx.dx)  # type: ignore[arg-type]

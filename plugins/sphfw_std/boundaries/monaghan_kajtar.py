@@ -51,7 +51,8 @@ class MonaghanKajtar(BoundaryPlugin):
     walls_in_sums = False
 
     def terms(self) -> list[Term]:
-        return [Term(stage="force", func=acceleration, reads=("m", "h"), target="dv", pairs="fluid_wall")]
+        return [Term(stage="force", func=acceleration, reads=("m", "h"), target="dv", pairs="fluid_wall",
+                     directions=("xij",))]
 
     def wall_layout(self) -> WallLayout:
         return WallLayout(spacing_ratio=float(self.params.spacing_ratio), first_row="on_boundary", layers=1)  # type: ignore[attr-defined]

@@ -46,7 +46,7 @@ class MonaghanRepulsive(BoundaryPlugin):
     walls_in_sums = False
 
     def terms(self) -> list[Term]:
-        return [Term(stage="force", func=acceleration, target="dv", pairs="fluid_wall")]
+        return [Term(stage="force", func=acceleration, target="dv", pairs="fluid_wall", directions=("xij",))]
 
     def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
         return repulsive_parameters(self.params, ctx, default_r0=ctx.dx)  # type: ignore[arg-type]

@@ -39,6 +39,17 @@ def dshape(q, dim):  # type: ignore[no-untyped-def]
     return 0.0
 
 
+
+@njit(inline="always")
+def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
+    if q < 1.0:
+        return -3.0 + 2.25 * q
+    if q < 2.0:
+        t = 2.0 - q
+        return -0.75 * t * t / q
+    return 0.0
+
+
 class CubicSplineParameters(Parameters):
     h_factor: float = Field(
         1.3, gt=0.5, le=3.0,
@@ -53,6 +64,7 @@ class CubicSpline(KernelPlugin):
     support = 2.0
     shape = staticmethod(shape)
     dshape = staticmethod(dshape)
+    dshape_over_q = staticmethod(dshape_over_q)
 
     def normalisation(self, dim: int) -> float:
         return NORMALISATION[dim]

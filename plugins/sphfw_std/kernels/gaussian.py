@@ -48,6 +48,14 @@ def dshape(q, dim):  # type: ignore[no-untyped-def]
     return -2.0 * q * math.exp(-q * q)
 
 
+
+@njit(inline="always")
+def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
+    if q >= 3.0:
+        return 0.0
+    return -2.0 * math.exp(-q * q)
+
+
 class GaussianParameters(Parameters):
     h_factor: float = Field(
         1.0, gt=0.5, le=3.0,
@@ -62,6 +70,7 @@ class Gaussian(KernelPlugin):
     support = CUT
     shape = staticmethod(shape)
     dshape = staticmethod(dshape)
+    dshape_over_q = staticmethod(dshape_over_q)
 
     def normalisation(self, dim: int) -> float:
         return NORMALISATION[dim]

@@ -43,6 +43,15 @@ def dshape(q, dim):  # type: ignore[no-untyped-def]
     return -3.0 * q * t * t
 
 
+
+@njit(inline="always")
+def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
+    if q >= 2.0:
+        return 0.0
+    t = 1.0 - 0.5 * q
+    return -3.0 * t * t
+
+
 class QuarticLucyParameters(Parameters):
     h_factor: float = Field(
         1.5, gt=0.5, le=3.0,
@@ -57,6 +66,7 @@ class QuarticLucy(KernelPlugin):
     support = 2.0
     shape = staticmethod(shape)
     dshape = staticmethod(dshape)
+    dshape_over_q = staticmethod(dshape_over_q)
 
     def normalisation(self, dim: int) -> float:
         return NORMALISATION[dim]

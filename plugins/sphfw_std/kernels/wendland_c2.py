@@ -40,6 +40,17 @@ def dshape(q, dim):  # type: ignore[no-untyped-def]
     return -5.0 * q * t * t * t
 
 
+
+@njit(inline="always")
+def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
+    if q >= 2.0:
+        return 0.0
+    t = 1.0 - 0.5 * q
+    if dim == 1:
+        return -3.0 * t * t
+    return -5.0 * t * t * t
+
+
 class WendlandC2Parameters(Parameters):
     h_factor: float = Field(
         1.5, gt=0.5, le=3.0,
@@ -54,6 +65,7 @@ class WendlandC2(KernelPlugin):
     support = 2.0
     shape = staticmethod(shape)
     dshape = staticmethod(dshape)
+    dshape_over_q = staticmethod(dshape_over_q)
 
     def normalisation(self, dim: int) -> float:
         return NORMALISATION[dim]

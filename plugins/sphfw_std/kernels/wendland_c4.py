@@ -50,6 +50,19 @@ def dshape(q, dim):  # type: ignore[no-untyped-def]
     return -(28.0 / 3.0) * s * (1.0 + 5.0 * s) * t2 * t2 * t
 
 
+
+@njit(inline="always")
+def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
+    if q >= 2.0:
+        return 0.0
+    s = 0.5 * q
+    t = 1.0 - s
+    t2 = t * t
+    if dim == 1:
+        return -3.5 * (1.0 + 4.0 * s) * t2 * t2
+    return -(14.0 / 3.0) * (1.0 + 5.0 * s) * t2 * t2 * t
+
+
 class WendlandC4Parameters(Parameters):
     h_factor: float = Field(
         1.7, gt=0.5, le=3.0,
@@ -64,6 +77,7 @@ class WendlandC4(KernelPlugin):
     support = 2.0
     shape = staticmethod(shape)
     dshape = staticmethod(dshape)
+    dshape_over_q = staticmethod(dshape_over_q)
 
     def normalisation(self, dim: int) -> float:
         return NORMALISATION[dim]

@@ -53,6 +53,20 @@ def dshape(q, dim):  # type: ignore[no-untyped-def]
     return -11.0 * s * (1.0 + s * (7.0 + 16.0 * s)) * t4 * t2 * t
 
 
+
+@njit(inline="always")
+def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
+    if q >= 2.0:
+        return 0.0
+    s = 0.5 * q
+    t = 1.0 - s
+    t2 = t * t
+    t4 = t2 * t2
+    if dim == 1:
+        return -1.5 * (3.0 + s * (18.0 + 35.0 * s)) * t4 * t2
+    return -5.5 * (1.0 + s * (7.0 + 16.0 * s)) * t4 * t2 * t
+
+
 class WendlandC6Parameters(Parameters):
     h_factor: float = Field(
         1.9, gt=0.5, le=3.0,
@@ -67,6 +81,7 @@ class WendlandC6(KernelPlugin):
     support = 2.0
     shape = staticmethod(shape)
     dshape = staticmethod(dshape)
+    dshape_over_q = staticmethod(dshape_over_q)
 
     def normalisation(self, dim: int) -> float:
         return NORMALISATION[dim]

@@ -86,13 +86,14 @@ class ParticleShifting(PositionCorrectionPlugin):
     Parameters = ParticleShiftingParameters
 
     def terms(self) -> list[Term]:
-        shift = Term(stage="force", func=shift_rate, reads=("v", "rho", "m", "h"), target="dx")
+        shift = Term(stage="force", func=shift_rate, reads=("v", "rho", "m", "h"), target="dx", directions=("gradw",))
         if not self.params.correct_velocity:  # type: ignore[attr-defined]
             return [shift]
         return [
             Term(stage="sum", func=shift_sum, reads=("v", "rho", "m", "h"), target="shift_velocity"),
             shift,
-            Term(stage="force", func=velocity_correction, reads=("rho", "m", "shift_velocity"), target="dv"),
+            Term(stage="force", func=velocity_correction, reads=("rho", "m", "shift_velocity"), target="dv",
+                 directions=("vij",)),
         ]
 
     def auxiliary_fields(self) -> list[FieldSpec]:

@@ -28,7 +28,13 @@ from numba import njit
 from pydantic import Field
 
 from sphfw.particles import FLUID
-from sphfw.plugin import FieldSpec, Parameters, PositionCorrectionPlugin, SceneContext, Term
+from sphfw.plugin import (
+    FieldSpec,
+    Parameters,
+    PositionCorrectionPlugin,
+    SceneContext,
+    Term,
+)
 from sphfw.vector import combined, dot, row, scaled
 
 
@@ -75,7 +81,7 @@ class TransportVelocity(PositionCorrectionPlugin):
 
     def terms(self) -> list[Term]:
         push = ("rho", "m", "kind")
-        rate = Term(stage="force", func=offset_rate, reads=push, target="dx")
+        rate = Term(stage="force", func=offset_rate, reads=push, target="dx", directions=("gradw",))
         if not self.params.stress_term:  # type: ignore[attr-defined]
             return [rate]
         return [

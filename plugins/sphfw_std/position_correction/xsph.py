@@ -17,6 +17,8 @@ from pydantic import Field
 
 from sphfw.plugin import Parameters, PositionCorrectionPlugin, SceneContext, Term
 
+from .._monaghan import inverse_mean_density
+
 
 class XSPHParameters(Parameters):
     epsilon: float = Field(0.5, ge=0.0, le=1.0, description="weight of the neighbours' average velocity")
@@ -25,7 +27,7 @@ class XSPHParameters(Parameters):
 @njit(inline="always")
 def position_rate(i, j, r, w, xij, vij, gradw, rho, m, params):  # type: ignore[no-untyped-def]
     # eps m_j / rho_ij (v_j - v_i) W_ij with v_j - v_i = -v_ij: the c coefficient of v_ij
-    return 0.0, 0.0, -params[0] * m[j] * w * 2.0 / (rho[i] + rho[j])
+    return 0.0, 0.0, -params[0] * m[j] * w * inverse_mean_density(i, j, rho)
 
 
 class XSPH(PositionCorrectionPlugin):
@@ -33,7 +35,7 @@ class XSPH(PositionCorrectionPlugin):
     Parameters = XSPHParameters
 
     def terms(self) -> list[Term]:
-        return [Term(stage="force", func=position_rate, reads=("rho", "m"), target="dx")]
+        return [Term(stage="force", func=position_rate, reads=("rho", "m"), target="dx", directions=("vij",))]
 
     def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
         return (float(self.params.epsilon),)  # type: ignore[attr-defined]

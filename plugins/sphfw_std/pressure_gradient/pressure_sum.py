@@ -28,4 +28,4 @@ class PressureSum(PressureGradientPlugin):
     __doc__ = __doc__
 
     def terms(self) -> list[Term]:
-        return [Term(stage="force", func=acceleration, reads=("rho", "p", "m"), target="dv")]
+        return [Term(stage="force", func=acceleration, reads=("rho", "p", "m"), target="dv", directions=("gradw",))]

@@ -44,7 +44,7 @@ class MonaghanArtificialPressure(TensileCorrectionPlugin):
     Parameters = ArtificialPressureParameters
 
     def terms(self) -> list[Term]:
-        return [Term(stage="force", func=acceleration, reads=("rho", "p", "m"), target="dv")]
+        return [Term(stage="force", func=acceleration, reads=("rho", "p", "m"), target="dv", directions=("gradw",))]
 
     def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
         q = self.params

@@ -64,7 +64,7 @@ class Balsara(MonaghanArtificial):
         return [
             Term(stage="sum", func=velocity_gradient, reads=("rho", "m"), target="velocity_gradient"),
             Term(stage="particle", func=limiter, reads=("velocity_gradient", "c", "h"), writes=("balsara_limiter",)),
-            Term(stage="force", func=acceleration, reads=(*av, "balsara_limiter"), target="dv"),
+            Term(stage="force", func=acceleration, reads=(*av, "balsara_limiter"), target="dv", directions=("gradw",)),
             Term(stage="force", func=heating, reads=(*av, "kind", "balsara_limiter"), target="de", requires=("e",)),
         ]
 

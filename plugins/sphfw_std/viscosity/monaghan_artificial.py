@@ -16,7 +16,7 @@ from sphfw.particles import FLUID
 from sphfw.plugin import Parameters, SceneContext, Term, ViscosityPlugin
 from sphfw.vector import dot
 
-from .._monaghan import mu
+from .._monaghan import inverse_mean_density, mu
 
 
 @njit(inline="always")
@@ -25,7 +25,7 @@ def viscous_pressure(r, xij, vij, rho, c, h, i, j, alpha, beta):  # type: ignore
     Pi_ij = 0 for receding pairs exactly (neighbours approach or recede in no predictable
     order, and a mispredicted branch per pair cost a third of the dam break's force pass)."""
     approach = min(mu(r, xij, vij, 0.5 * (h[i] + h[j])), 0.0)
-    return (-alpha * 0.5 * (c[i] + c[j]) * approach + beta * approach * approach) / (0.5 * (rho[i] + rho[j]))
+    return (-alpha * 0.5 * (c[i] + c[j]) * approach + beta * approach * approach) * inverse_mean_density(i, j, rho)
 
 
 @njit(inline="always")
@@ -53,7 +53,7 @@ class MonaghanArtificial(ViscosityPlugin):
 
     def terms(self) -> list[Term]:
         return [
-            Term(stage="force", func=acceleration, reads=("rho", "c", "h", "m"), target="dv"),
+            Term(stage="force", func=acceleration, reads=("rho", "c", "h", "m"), target="dv", directions=("gradw",)),
             Term(stage="force", func=heating, reads=("rho", "c", "h", "m", "kind"), target="de", requires=("e",)),
         ]
 

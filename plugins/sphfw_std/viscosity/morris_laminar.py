@@ -46,7 +46,7 @@ class MorrisLaminar(ViscosityPlugin):
 
     def terms(self) -> list[Term]:
         return [
-            Term(stage="force", func=acceleration, reads=("rho", "h", "m"), target="dv"),
+            Term(stage="force", func=acceleration, reads=("rho", "h", "m"), target="dv", directions=("vij",)),
             Term(stage="force", func=heating, reads=("rho", "h", "m", "kind"), target="de", requires=("e",)),
         ]
 

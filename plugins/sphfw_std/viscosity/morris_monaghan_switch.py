@@ -65,7 +65,7 @@ class MorrisMonaghanSwitchParameters(Parameters):
     beta_ratio: float = Field(2.0, ge=0.0, le=10.0, description="beta_ij / alpha_ij")
 
     @model_validator(mode="after")
-    def _ordered(self) -> "MorrisMonaghanSwitchParameters":
+    def _ordered(self) -> MorrisMonaghanSwitchParameters:
         if self.alpha_min > self.alpha_max:
             raise ValueError(f"alpha_min ({self.alpha_min}) must not exceed alpha_max ({self.alpha_max})")
         return self
@@ -81,7 +81,7 @@ class MorrisMonaghanSwitch(ViscosityPlugin):
             Term(stage="sum", func=velocity_divergence, reads=("rho", "m"), target="av_divergence"),
             Term(stage="particle", func=alpha_rate, reads=("av_alpha", "av_divergence", "c", "h", "kind"),
                  writes=("av_alpha_rate",), rate_of="av_alpha"),
-            Term(stage="force", func=acceleration, reads=(*av, "av_alpha"), target="dv"),
+            Term(stage="force", func=acceleration, reads=(*av, "av_alpha"), target="dv", directions=("gradw",)),
             Term(stage="force", func=heating, reads=(*av, "kind", "av_alpha"), target="de", requires=("e",)),
         ]
 

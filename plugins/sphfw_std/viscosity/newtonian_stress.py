@@ -134,7 +134,7 @@ class NewtonianStress(ViscosityPlugin):
             Term(stage="particle", func=stress, reads=("rho", "velocity_gradient"), writes=("viscous_stress",)),
             Term(stage="force", func=acceleration, reads=("rho", "m", "viscous_stress"), target="dv", dv_form="vector"),
             Term(stage="force", func=heating, reads=("rho", "m", "kind", "viscous_stress"), target="de", requires=("e",)),
-            Term(stage="force", func=laplacian_acceleration, reads=("rho", "h", "m"), target="dv"),
+            Term(stage="force", func=laplacian_acceleration, reads=("rho", "h", "m"), target="dv", directions=("vij",)),
             Term(stage="force", func=laplacian_heating, reads=("rho", "h", "m", "kind"), target="de", requires=("e",)),
         ]
 
