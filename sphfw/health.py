@@ -1,6 +1,6 @@
 """Health checks of a running scene: cheap reductions after every step, a clear stop when one fails.
 
-After each step one parallel pass over the particles (``fluid_reductions``) gathers what the
+After each step one pass over the particles (``fluid_reductions``) gathers what the
 checks need: the extreme fluid densities, the largest Mach number |v|/c, the closest pair (from
 the force pass's per-particle ``rmin``), the total energy and whether every evolved value is
 finite. The checks compare those few numbers with the limits of ``run.health``; only when one
@@ -16,9 +16,8 @@ import logging
 import math
 from typing import Any
 
-import numba
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 from .config import HealthSettings
 from .errors import InstabilityError
@@ -32,33 +31,27 @@ NAMED_PARTICLES = 5
 """Offending particles a message names (ids and positions)."""
 
 
-@njit(parallel=True, cache=True)
-def fluid_reductions(kind, rho, v, c, rmin, m, x, gravity, e, chunks):  # type: ignore[no-untyped-def]
-    """Per chunk of particles: min rho, max rho, max |v|/c, min rmin and the total energy
-    m (|v|^2/2 - g.x + e) of the fluid; the caller reduces the chunks. Chunked so that each
-    thread reduces its own slice (a prange loop reduces only sums); ``e`` is empty without an
-    energy equation. (``chunks`` comes from the caller: numba.get_num_threads inside a compiled
-    function would keep it out of the cache.)"""
-    n = kind.shape[0]
-    size = (n + chunks - 1) // chunks
-    out = np.empty((chunks, 5))
-    for k in prange(chunks):
-        lo_rho, hi_rho, mach, closest, energy = np.inf, -np.inf, 0.0, np.inf, 0.0
-        for i in range(k * size, min(n, (k + 1) * size)):
-            if kind[i] != FLUID:
-                continue
-            lo_rho = min(lo_rho, rho[i])
-            hi_rho = max(hi_rho, rho[i])
-            speed2 = 0.0
-            potential = 0.0
-            for a in range(v.shape[1]):
-                speed2 += v[i, a] * v[i, a]
-                potential -= gravity[a] * x[i, a]
-            mach = max(mach, math.sqrt(speed2) / c[i]) if c[i] > 0 else mach
-            closest = min(closest, rmin[i])
-            energy += m[i] * (0.5 * speed2 + potential + (e[i] if e.shape[0] else 0.0))
-        out[k, 0], out[k, 1], out[k, 2], out[k, 3], out[k, 4] = lo_rho, hi_rho, mach, closest, energy
-    return out
+@njit(cache=True)
+def fluid_reductions(kind, rho, v, c, rmin, m, x, gravity, e):  # type: ignore[no-untyped-def]
+    """Over the fluid: min rho, max rho, max |v|/c, min rmin and the total energy
+    m (|v|^2/2 - g.x + e); ``e`` is empty without an energy equation. One serial pass: at a few
+    thousand particles a parallel launch and numpy's reductions of per-thread partials cost more
+    than the pass, and at 10^6 particles it takes under 1 % of a step."""
+    lo_rho, hi_rho, mach, closest, energy = np.inf, -np.inf, 0.0, np.inf, 0.0
+    for i in range(kind.shape[0]):
+        if kind[i] != FLUID:
+            continue
+        lo_rho = min(lo_rho, rho[i])
+        hi_rho = max(hi_rho, rho[i])
+        speed2 = 0.0
+        potential = 0.0
+        for a in range(v.shape[1]):
+            speed2 += v[i, a] * v[i, a]
+            potential -= gravity[a] * x[i, a]
+        mach = max(mach, math.sqrt(speed2) / c[i]) if c[i] > 0 else mach
+        closest = min(closest, rmin[i])
+        energy += m[i] * (0.5 * speed2 + potential + (e[i] if e.shape[0] else 0.0))
+    return lo_rho, hi_rho, mach, closest, energy
 
 
 class Health:
@@ -104,10 +97,8 @@ class Health:
             return
         f = state.fields
         empty = np.zeros(0)
-        partial = fluid_reductions(f["kind"], f["rho"], f["v"], f["c"], state.rates["rmin"], f["m"], f["x"],
-                                   self.gravity, f.get("e", empty), 4 * numba.get_num_threads())
-        low, high = float(partial[:, 0].min()), float(partial[:, 1].max())
-        mach, closest, energy = float(partial[:, 2].max()), float(partial[:, 3].min()), float(partial[:, 4].sum())
+        low, high, mach, closest, energy = fluid_reductions(f["kind"], f["rho"], f["v"], f["c"], state.rates["rmin"],
+                                                            f["m"], f["x"], self.gravity, f.get("e", empty))
         s = self.settings
         rho0 = self.ctx.rho0
         lowest, highest = s.density.lowest * rho0, s.density.highest * rho0

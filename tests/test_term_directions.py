@@ -8,7 +8,15 @@ import numpy as np
 import pytest
 
 from sphfw.particles import BOUNDARY, FLUID
-from sphfw.plugin import CORE_FIELDS, DIRECTIONS, VECTOR_FIELDS, VECTOR_RATES, FieldSpec, SceneContext, Term
+from sphfw.plugin import (
+    CORE_FIELDS,
+    DIRECTIONS,
+    VECTOR_FIELDS,
+    VECTOR_RATES,
+    FieldSpec,
+    SceneContext,
+    Term,
+)
 from sphfw.registry import FAMILIES, get_registry
 
 REG = get_registry()

@@ -17,9 +17,8 @@ from __future__ import annotations
 
 from typing import Any
 
-import numba
 import numpy as np
-from numba import njit, prange
+from numba import njit
 from pydantic import Field
 
 from sphfw.particles import FLUID
@@ -33,29 +32,23 @@ def signal_speed(i, j, r, w, xij, vij, gradw, h, params):  # type: ignore[no-unt
     return abs(mu(r, xij, vij, 0.5 * (h[i] + h[j])))
 
 
-@njit(parallel=True, cache=True, error_model="numpy")  # h/0 is inf, as in numpy: a cold gas at rest has c = 0
-def fluid_limits(kind, h, c, vsig, dv, chunks):  # type: ignore[no-untyped-def]
-    """Per chunk of particles, over the fluid: min h/(c + vsig) (dt_cv), min h/|a| (dt_f squared)
-    and min h; the caller reduces the chunks (a prange loop reduces only sums; ``chunks`` comes
-    from the caller, as numba.get_num_threads inside a compiled function keeps it out of the
-    cache). One pass instead of numpy's masked copies and temporaries, which cost more than the
-    force pass's per-particle work at a few thousand particles."""
-    n = kind.shape[0]
-    size = (n + chunks - 1) // chunks
-    out = np.full((chunks, 3), np.inf)
-    for k in prange(chunks):
-        acoustic, force, smallest = np.inf, np.inf, np.inf
-        for i in range(k * size, min(n, (k + 1) * size)):
-            if kind[i] != FLUID:
-                continue
-            accel2 = 0.0
-            for a in range(dv.shape[1]):
-                accel2 += dv[i, a] * dv[i, a]
-            acoustic = min(acoustic, h[i] / (c[i] + vsig[i]))
-            force = min(force, h[i] / max(np.sqrt(accel2), 1e-300))
-            smallest = min(smallest, h[i])
-        out[k, 0], out[k, 1], out[k, 2] = acoustic, force, smallest
-    return out
+@njit(cache=True, error_model="numpy")  # h/0 is inf, as in numpy: a cold gas at rest has c = 0
+def fluid_limits(kind, h, c, vsig, dv):  # type: ignore[no-untyped-def]
+    """Over the fluid: min h/(c + vsig) (dt_cv), min h/|a| (dt_f squared) and min h. One serial
+    pass instead of numpy's masked copies and temporaries, which cost more than the force pass's
+    per-particle work at a few thousand particles (and than a parallel launch: at 10^6 particles
+    the pass takes under 1 % of a step)."""
+    acoustic, force, smallest = np.inf, np.inf, np.inf
+    for i in range(kind.shape[0]):
+        if kind[i] != FLUID:
+            continue
+        accel2 = 0.0
+        for a in range(dv.shape[1]):
+            accel2 += dv[i, a] * dv[i, a]
+        acoustic = min(acoustic, h[i] / (c[i] + vsig[i]))
+        force = min(force, h[i] / max(np.sqrt(accel2), 1e-300))
+        smallest = min(smallest, h[i])
+    return acoustic, force, smallest
 
 
 class CFLParameters(Parameters):
@@ -79,9 +72,7 @@ class CFL(TimestepPlugin):
 
     def time_step(self, state: Any, ctx: SceneContext, diffusivity: float) -> tuple[float, str]:
         f = state.fields
-        limits = fluid_limits(f["kind"], f["h"], f["c"], state.rates["vsig"], state.rates["dv"],
-                              4 * numba.get_num_threads())
-        acoustic, force_squared, smallest_h = limits[:, 0].min(), limits[:, 1].min(), limits[:, 2].min()
+        acoustic, force_squared, smallest_h = fluid_limits(f["kind"], f["h"], f["c"], state.rates["vsig"], state.rates["dv"])
         cfl = self.params.cfl or ctx.courant_number  # type: ignore[attr-defined]
         candidates = {"acoustic": cfl * float(acoustic), "force": cfl * float(np.sqrt(force_squared))}
         if diffusivity > 0.0:
