@@ -246,9 +246,10 @@ def _pair_separation(dim: int, periodic: tuple[bool, ...], origin: str = "x") ->
 
 UNIFORM_H = "uniform"
 """The pair mode of a scheme whose particles all have one smoothing length for the whole run
-(no term writes or evolves h): h_ij is that one value, loaded once per pass, so that the
-compiler hoists 1/h and the support radius out of the pair loop (12 % of the dam break's force
-pass), with the same numbers as (h_i + h_j) / 2."""
+(no term changes h; ``sphfw.simulation.prepare`` says whether the built scene has one h): h_ij is
+that one value, loaded once per pass, so that the compiler hoists 1/h and the support radius out
+of the pair loop (12 % of the dam break's force pass), with the same numbers as
+(h_i + h_j) / 2 (``tests/test_uniform_h.py``)."""
 
 
 def _pair_kernel(pair_average: str) -> list[str]:
@@ -554,7 +555,7 @@ def generate(plugins: dict[str, Plugin], dimension: int, periodic: tuple[bool, .
     walls_in_sums = boundary.walls_in_sums
     pair_average = smoothing.pair_average if isinstance(smoothing, SmoothingLengthPlugin) else "mean_h"
     terms, fields = _collect_terms(plugins, dimension)
-    if one_h and not any("h" in bt.term.writes or bt.term.rate_of == "h" for bt in terms):
+    if one_h and not any("h" in bt.term.changes for bt in terms):
         pair_average = UNIFORM_H
     if not walls_in_sums and any(bt.term.pairs in ("wall_fluid", "mirror_fluid") for bt in terms):
         raise ValueError("wall_fluid and mirror_fluid terms need a boundary plugin whose walls take part in the sums")

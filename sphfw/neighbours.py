@@ -1,12 +1,11 @@
 """Neighbour search: cell lists, then Verlet lists.
 
 Cell lists (review section 2.4: particles binned in cells of the kernel support, each looking
-only into the 3^D adjacent cells; here cells a third of the support across, each looking into
-the 7^D around it, row by row, which tests fewer far candidates) find the pairs within the
-support radius plus a skin; the
-resulting Verlet list serves every pass of every evaluation until some particle has moved far
-enough to miss a pair, so the cell walk, which costs as much as the physics, is paid once every
-few steps. Along a periodic axis the cells wrap around and distances are minimum images. A
+only into the 3^D adjacent cells; here cells a third of the search radius (support plus skin)
+across, each looking into the 7^D around it, row by row, which tests fewer far candidates) find
+the pairs within the support radius plus a skin; the resulting Verlet list serves every pass
+of every evaluation until some particle has moved far enough to miss a pair, so the cell walk,
+which costs as much as the physics, is paid once every few steps. Along a periodic axis the cells wrap around and distances are minimum images. A
 direct all-pairs search is the reference the tests check both against.
 
 Every search returns CSR arrays: the neighbours of i (itself included) are
@@ -26,7 +25,7 @@ MAX_CELLS_PER_PARTICLE = 64
 """A grid with more cells than this per particle (beyond ``FREE_CELLS``) means particles have
 flown far apart: the grid's memory would grow without bound."""
 FREE_CELLS = 2**22
-"""Cells of the search radius any grid may have, however few the particles."""
+"""Cells any grid may have (32 MB of cell offsets), however few the particles."""
 CELL_REACH = 3
 """The searches' cells are this many times smaller than the search radius across, so that the
 cells walked (2 CELL_REACH + 1 along each axis) hug the search ball: at 1 the 3^D cells hold
@@ -96,33 +95,42 @@ def _no_period(dim: int) -> np.ndarray:
 
 def build_cells(x: np.ndarray, radius: float, lower: np.ndarray | None = None,
                 period: np.ndarray | None = None, reach: int = 1) -> CellList:
-    """Cell list of positions ``x`` (N, D) with cells no smaller than ``radius / reach``.
+    """Cell list of positions ``x`` (N, D <= 3) with cells no smaller than ``radius / reach``, or
+    than radius / (reach - 1), ... where the finer grid would have more cells than particles
+    scattered far apart justify (``MAX_CELLS_PER_PARTICLE``); ``reach`` of the result says which.
 
     Along an axis with ``period[d] > 0`` the grid spans [lower[d], lower[d] + period[d]) in a
     whole number of cells and wraps around; elsewhere it spans the particles.
     """
     dim = x.shape[1]
+    if not 1 <= dim <= 3:
+        raise ValueError(f"cell lists are for 1 to 3 dimensions, not {dim}")
     period = _no_period(dim) if period is None else np.asarray(period, dtype=float)
     lo, hi = _bounds(x)
     if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
         raise InstabilityError("non-finite particle position found while building the cell list")
     periodic = period > 0
-    side = radius / reach
-    shape = np.floor((hi - lo) / side).astype(np.int64) + 1
+    most = MAX_CELLS_PER_PARTICLE * x.shape[0] + FREE_CELLS
+    for cells_per_radius in range(reach, 0, -1):  # coarser cells where finer ones would not fit
+        side = radius / cells_per_radius
+        shape = np.floor((hi - lo) / side).astype(np.int64) + 1
+        if periodic.any():
+            shape[periodic] = np.maximum(np.floor(period[periodic] / side), 1).astype(np.int64)
+        if float(np.prod(shape.astype(float))) <= most:
+            break
+    else:
+        raise InstabilityError(
+            f"particles spread over {np.round(hi - lo, 3).tolist()} m, more than "
+            f"{MAX_CELLS_PER_PARTICLE} cells of the search radius per particle: particles have flown away"
+        )
     size = np.full(dim, float(side))
     origin = lo.copy()
     if periodic.any():
         assert lower is not None
-        shape[periodic] = np.maximum(np.floor(period[periodic] / side), 1).astype(np.int64)
         size[periodic] = period[periodic] / shape[periodic]
         origin[periodic] = np.asarray(lower, dtype=float)[periodic]
-    if float(np.prod(shape.astype(float))) > (MAX_CELLS_PER_PARTICLE * x.shape[0] + FREE_CELLS) * reach**dim:
-        raise InstabilityError(
-            f"particles spread over {np.round(hi - lo, 3).tolist()} m, more than "
-            f"{MAX_CELLS_PER_PARTICLE} kernel-support cells per particle: particles have flown away"
-        )
     coords, start, order = _sort_by_cell(x, origin, size, shape, periodic)
-    return CellList(origin, size, reach, shape, periodic, coords, start, order)
+    return CellList(origin, size, cells_per_radius, shape, periodic, coords, start, order)
 
 
 @njit(inline="always")

@@ -181,9 +181,10 @@ class Term:
             raise ValueError(f"term {self.func}: rate_of needs a scalar force-stage target")
         if self.rate_of and self.stage == "particle" and len(self.writes) != 1:
             raise ValueError(f"term {self.func}: a particle term with rate_of writes exactly the rate")
-        if self.directions != DIRECTIONS and (self.target not in VECTOR_RATES or self.dv_form != "coefficients"):
+        if tuple(self.directions) != DIRECTIONS and (self.target not in VECTOR_RATES or self.dv_form != "coefficients"):
             raise ValueError(f"term {self.func}: directions apply to {VECTOR_RATES} terms in the coefficients form")
-        if not self.directions or len(set(self.directions)) != len(self.directions):
+        if not self.directions or len(set(self.directions)) != len(self.directions) \
+                or not set(self.directions) <= set(DIRECTIONS):
             raise ValueError(f"term {self.func}: directions must name each of {DIRECTIONS} at most once, and one at least")
         if self.dv_form == "vector" and self.target not in VECTOR_RATES:
             raise ValueError(f"term {self.func}: dv_form applies to the vector targets {VECTOR_RATES} only")
@@ -195,6 +196,12 @@ class Term:
             raise ValueError(f"term {self.func}: periodic terms are sum or particle terms")
         if any(f not in OPTIONAL_FIELDS for f in self.requires):
             raise ValueError(f"term {self.func}: requires names optional fields only ({', '.join(OPTIONAL_FIELDS)})")
+
+    @property
+    def changes(self) -> set[str]:
+        """The particle fields this term changes: what it writes, the field it is the rate of, and
+        a sum term's target (copied into the field after its pass)."""
+        return {*self.writes, *([self.rate_of] if self.rate_of else []), *([self.target] if self.stage == "sum" else [])}
 
     @property
     def fields(self) -> set[str]:
@@ -286,10 +293,11 @@ class KernelPlugin(Plugin):
     ``shape(q, dim)`` and ``dshape(q, dim)`` (its derivative in q) are module-level ``@njit``
     functions, set on the class with ``staticmethod`` (a numba dispatcher would otherwise bind
     as a method); ``normalisation(dim)`` returns sigma_D. A kernel may also give
-    ``dshape_over_q(q, dim)``, dshape(q) / q in a form without the division (finite at q = 0,
-    as for every kernel with dshape(0) = 0): the pair loops then take grad W =
+    ``dshape_over_q(q, dim)``, dshape(q) / q simplified where the factor q cancels (finite at
+    q = 0, as for every kernel with dshape(0) = 0): the pair loops then take grad W =
     sigma_D / h^(D+2) dshape_over_q(q) x_ij, one division fewer per pair than
-    sigma_D / h^(D+1) dshape(q) / r x_ij.
+    sigma_D / h^(D+1) dshape(q) / r x_ij wherever q cancels (every pair of the Wendland kernels;
+    the cubic spline's inner shell only). ``tests/test_kernels.py`` checks it against dshape(q) / q.
     """
 
     family = "kernel"

@@ -177,3 +177,30 @@ def test_wrapping_across_a_period_does_not_invalidate_the_list() -> None:
     wrapped = np.array([[0.001, 0.5], [0.5, 0.5]])  # moved 0.002 through the seam
     assert is_valid(nl, wrapped, period=period)
     assert not is_valid(nl, wrapped)  # seen without the period, it jumped a whole box
+
+
+@pytest.mark.parametrize("dim", [1, 2, 3])
+@pytest.mark.parametrize("periods_per_radius", [2.0001, 2.2, 7.0 / 3.0 + 1e-3, 2.7, 3.5])
+def test_short_periodic_axes_are_walked_once(dim: int, periods_per_radius: float, cell_reach: int) -> None:
+    # periods of 6, 7, 8 cells of a third of the radius (and of 2, 3 cells of the radius): the
+    # walk must neither miss an image nor visit a wrapped cell twice, along every axis
+    rng = np.random.default_rng(dim)
+    radius = 0.1
+    period = np.full(dim, periods_per_radius * radius)
+    x = np.ascontiguousarray(rng.uniform(0.0, 1.0, size=(120, dim)) * period)
+    nl = build_neighbour_list(cell_list_neighbours, x, radius, 0.0, np.zeros(dim), period)
+    assert as_set(list_pairs(nl, x, radius, period)) == as_set(all_pairs(x, radius, period))
+    for i in range(len(x)):
+        listed = nl.index[nl.start[i]:nl.start[i + 1]]
+        assert len(set(listed.tolist())) == len(listed)
+
+
+def test_particles_far_apart_get_coarser_cells_not_a_huge_grid() -> None:
+    # two clusters 2,000 radii apart: a third-of-a-radius grid would need 36 million cells for
+    # 20 particles, more than the limit; the coarser grid (4 million cells) fits, and finds the
+    # same pairs
+    rng = np.random.default_rng(0)
+    x = np.concatenate([rng.uniform(0.0, 0.2, size=(10, 2)), 200.0 + rng.uniform(0.0, 0.2, size=(10, 2))])
+    assert build_cells(x, 0.1, reach=3).reach < 3
+    nl = build_neighbour_list(cell_list_neighbours, x, 0.1, 0.0)
+    assert as_set(list_pairs(nl, x, 0.1)) == as_set(all_pairs(x, 0.1))

@@ -82,3 +82,19 @@ def test_coefficients_outside_the_declared_directions_are_zero(family: str, name
         returned += np.abs(np.asarray(coefficients, dtype=float))
     # and the declared ones are not all zero: the term does something along what it declares
     assert all(returned[DIRECTIONS.index(d)] > 0.0 for d in term.directions), f"{family} {name}: {returned}"
+
+
+def _unit(*args):  # type: ignore[no-untyped-def]
+    return 1.0, 0.0, 0.0
+
+
+@pytest.mark.parametrize("settings", [
+    {"target": "dv", "directions": ()},
+    {"target": "dv", "directions": ("gradw", "gradw")},
+    {"target": "dv", "directions": ("gradW",)},
+    {"target": "drho", "directions": ("gradw",)},
+    {"target": "dv", "directions": ("gradw",), "dv_form": "vector"},
+], ids=["none", "twice", "unknown", "scalar-target", "vector-form"])
+def test_directions_are_validated(settings: dict[str, object]) -> None:
+    with pytest.raises(ValueError, match="directions"):
+        Term(stage="force", func=_unit, **settings)  # type: ignore[arg-type]

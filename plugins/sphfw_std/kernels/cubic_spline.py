@@ -39,7 +39,6 @@ def dshape(q, dim):  # type: ignore[no-untyped-def]
     return 0.0
 
 
-
 @njit(inline="always")
 def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     if q < 1.0:

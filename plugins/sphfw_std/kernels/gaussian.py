@@ -48,7 +48,6 @@ def dshape(q, dim):  # type: ignore[no-untyped-def]
     return -2.0 * q * math.exp(-q * q)
 
 
-
 @njit(inline="always")
 def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     if q >= 3.0:

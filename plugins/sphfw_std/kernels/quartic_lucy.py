@@ -43,7 +43,6 @@ def dshape(q, dim):  # type: ignore[no-untyped-def]
     return -3.0 * q * t * t
 
 
-
 @njit(inline="always")
 def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     if q >= 2.0:

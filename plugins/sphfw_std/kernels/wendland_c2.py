@@ -40,7 +40,6 @@ def dshape(q, dim):  # type: ignore[no-untyped-def]
     return -5.0 * q * t * t * t
 
 
-
 @njit(inline="always")
 def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     if q >= 2.0:

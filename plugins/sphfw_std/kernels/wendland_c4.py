@@ -50,7 +50,6 @@ def dshape(q, dim):  # type: ignore[no-untyped-def]
     return -(28.0 / 3.0) * s * (1.0 + 5.0 * s) * t2 * t2 * t
 
 
-
 @njit(inline="always")
 def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     if q >= 2.0:

@@ -53,7 +53,6 @@ def dshape(q, dim):  # type: ignore[no-untyped-def]
     return -11.0 * s * (1.0 + s * (7.0 + 16.0 * s)) * t4 * t2 * t
 
 
-
 @njit(inline="always")
 def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     if q >= 2.0:

@@ -1,8 +1,10 @@
 """Cell-list neighbour search (review section 2.4; Hockney & Eastwood 1988, linked lists).
 
-Particles are binned in cells no smaller than the search radius, so every neighbour of a
-particle lies in its own or an adjacent cell (3^D cells); the cost is linear in N for a bounded
-number of particles per cell. Periodic axes wrap the cells around. The simulation also stores
+Particles are binned in cells a third of the search radius across (``CELL_REACH`` in
+sphfw/neighbours.py), so every neighbour of a particle lies within three cells of its own along
+each axis (7^D cells, walked row by row: each row is one run of the particles sorted by cell);
+the cost is linear in N for a bounded number of particles per cell. Periodic axes wrap the cells
+around. The simulation also stores
 the particles in cell order every few steps, so that neighbours are near in memory.
 """
 from __future__ import annotations

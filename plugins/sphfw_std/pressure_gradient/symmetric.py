@@ -17,6 +17,8 @@ FIELD = "p_over_rho2"
 
 @njit(inline="always")
 def pressure_over_density_squared(i, p, rho, params):  # type: ignore[no-untyped-def]
+    # a particle term runs at its family's place: after the EOS and the boundary's wall states
+    # (which set p and rho), and no later family changes either
     return (p[i] / (rho[i] * rho[i]),)
 
 
