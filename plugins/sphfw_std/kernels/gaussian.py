@@ -42,17 +42,15 @@ def shape(q, dim):  # type: ignore[no-untyped-def]
 
 
 @njit(inline="always")
-def dshape(q, dim):  # type: ignore[no-untyped-def]
-    if q >= 3.0:
-        return 0.0
-    return -2.0 * q * math.exp(-q * q)
-
-
-@njit(inline="always")
 def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     if q >= 3.0:
         return 0.0
     return -2.0 * math.exp(-q * q)
+
+
+@njit(inline="always")
+def dshape(q, dim):  # type: ignore[no-untyped-def]
+    return q * dshape_over_q(q, dim)
 
 
 class GaussianParameters(Parameters):

@@ -36,19 +36,16 @@ def shape(q, dim):  # type: ignore[no-untyped-def]
 
 
 @njit(inline="always")
-def dshape(q, dim):  # type: ignore[no-untyped-def]
-    if q >= 2.0:
-        return 0.0
-    t = 1.0 - 0.5 * q
-    return -3.0 * q * t * t
-
-
-@njit(inline="always")
 def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     if q >= 2.0:
         return 0.0
     t = 1.0 - 0.5 * q
     return -3.0 * t * t
+
+
+@njit(inline="always")
+def dshape(q, dim):  # type: ignore[no-untyped-def]
+    return q * dshape_over_q(q, dim)
 
 
 class QuarticLucyParameters(Parameters):

@@ -31,16 +31,6 @@ def shape(q, dim):  # type: ignore[no-untyped-def]
 
 
 @njit(inline="always")
-def dshape(q, dim):  # type: ignore[no-untyped-def]
-    if q >= 2.0:
-        return 0.0
-    t = 1.0 - 0.5 * q
-    if dim == 1:
-        return -3.0 * q * t * t
-    return -5.0 * q * t * t * t
-
-
-@njit(inline="always")
 def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     if q >= 2.0:
         return 0.0
@@ -48,6 +38,11 @@ def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     if dim == 1:
         return -3.0 * t * t
     return -5.0 * t * t * t
+
+
+@njit(inline="always")
+def dshape(q, dim):  # type: ignore[no-untyped-def]
+    return q * dshape_over_q(q, dim)
 
 
 class WendlandC2Parameters(Parameters):

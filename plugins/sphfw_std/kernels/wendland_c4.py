@@ -38,19 +38,6 @@ def shape(q, dim):  # type: ignore[no-untyped-def]
 
 
 @njit(inline="always")
-def dshape(q, dim):  # type: ignore[no-untyped-def]
-    if q >= 2.0:
-        return 0.0
-    s = 0.5 * q
-    t = 1.0 - s
-    t2 = t * t
-    # d/dq = (1/2) d/ds
-    if dim == 1:
-        return -7.0 * s * (1.0 + 4.0 * s) * t2 * t2
-    return -(28.0 / 3.0) * s * (1.0 + 5.0 * s) * t2 * t2 * t
-
-
-@njit(inline="always")
 def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     if q >= 2.0:
         return 0.0
@@ -60,6 +47,11 @@ def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     if dim == 1:
         return -3.5 * (1.0 + 4.0 * s) * t2 * t2
     return -(14.0 / 3.0) * (1.0 + 5.0 * s) * t2 * t2 * t
+
+
+@njit(inline="always")
+def dshape(q, dim):  # type: ignore[no-untyped-def]
+    return q * dshape_over_q(q, dim)
 
 
 class WendlandC4Parameters(Parameters):

@@ -40,20 +40,6 @@ def shape(q, dim):  # type: ignore[no-untyped-def]
 
 
 @njit(inline="always")
-def dshape(q, dim):  # type: ignore[no-untyped-def]
-    if q >= 2.0:
-        return 0.0
-    s = 0.5 * q
-    t = 1.0 - s
-    t2 = t * t
-    t4 = t2 * t2
-    # d/dq = (1/2) d/ds
-    if dim == 1:
-        return -3.0 * s * (3.0 + s * (18.0 + 35.0 * s)) * t4 * t2
-    return -11.0 * s * (1.0 + s * (7.0 + 16.0 * s)) * t4 * t2 * t
-
-
-@njit(inline="always")
 def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     if q >= 2.0:
         return 0.0
@@ -64,6 +50,11 @@ def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     if dim == 1:
         return -1.5 * (3.0 + s * (18.0 + 35.0 * s)) * t4 * t2
     return -5.5 * (1.0 + s * (7.0 + 16.0 * s)) * t4 * t2 * t
+
+
+@njit(inline="always")
+def dshape(q, dim):  # type: ignore[no-untyped-def]
+    return q * dshape_over_q(q, dim)
 
 
 class WendlandC6Parameters(Parameters):
