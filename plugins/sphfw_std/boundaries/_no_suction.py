@@ -15,8 +15,9 @@ from sphfw.plugin import Parameters
 
 
 class NoSuction(Parameters):
-    no_suction: bool = Field(False, description="floor the wall pressure at 0, so that a wall never pulls fluid in "
-                                                "(free-surface flows; not where the pressure is only relative, as in a cavity)")
+    no_suction: bool = Field(False, json_schema_extra={"unit": "-"},
+                             description="floor the wall pressure at 0, so that a wall never pulls fluid in "
+                                         "(free-surface flows; not where the pressure is only relative, as in a cavity)")
 
     def pressure_floor(self) -> float:
         """The floor as a run-time parameter: minus infinity when off, so switching never recompiles."""

@@ -103,8 +103,9 @@ def free_slip_state(i, wall_weight, wall_pressure_sum, wall_fluid_velocity, wall
 
 class AdamiGeneralisedWallParameters(NoSuction):
     slip: Literal["no_slip", "free_slip"] = Field(
-        "no_slip", description="no_slip: v_w = 2 v_a - v~ (viscous flows, a lid); free_slip: only the normal "
-                               "velocity is mirrored")
+        "no_slip", json_schema_extra={"unit": "-"},
+        description="no_slip: v_w = 2 v_a - v~ (viscous flows, a lid); free_slip: only the normal "
+                    "velocity is mirrored")
 
 
 class AdamiGeneralisedWall(BoundaryPlugin):

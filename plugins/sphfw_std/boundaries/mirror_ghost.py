@@ -116,11 +116,13 @@ def ghost_state(i, x, mirror_x, mirror_map, mirror_weight, mirror_pressure, mirr
 
 class MirrorGhostParameters(NoSuction):
     slip: Literal["no_slip", "free_slip"] = Field(
-        "no_slip", description="no_slip: ghost velocity 2 v_a - v(x_m) (viscous flows, a lid); free_slip: only the "
-                               "normal components are reflected")
+        "no_slip", json_schema_extra={"unit": "-"},
+        description="no_slip: ghost velocity 2 v_a - v(x_m) (viscous flows, a lid); free_slip: only the "
+                    "normal components are reflected")
     pressure: Literal["mirrored", "hydrostatic"] = Field(
-        "mirrored", description="mirrored: p_g = p(x_m) (Randles & Libersky 1996); hydrostatic: plus "
-                                "rho(x_m) g . (x_g - x_m), the body-force term (Marrone et al. 2011)")
+        "mirrored", json_schema_extra={"unit": "-"},
+        description="mirrored: p_g = p(x_m) (Randles & Libersky 1996); hydrostatic: plus "
+                    "rho(x_m) g . (x_g - x_m), the body-force term (Marrone et al. 2011)")
 
 
 class MirrorGhost(BoundaryPlugin):

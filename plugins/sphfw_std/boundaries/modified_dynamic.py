@@ -98,8 +98,9 @@ def extrapolated_pressure(i, x, mirror_x, h, ghost_moments, ghost_rhs, params): 
 
 
 class ModifiedDynamicParameters(Parameters):
-    no_suction: bool = Field(True, description="floor the wall density at rho0 (the pressure at 0): a wall never "
-                                               "pulls fluid in")
+    no_suction: bool = Field(True, json_schema_extra={"unit": "-"},
+                             description="floor the wall density at rho0 (the pressure at 0): a wall never "
+                                         "pulls fluid in")
 
 
 class ModifiedDynamic(DynamicParticles):

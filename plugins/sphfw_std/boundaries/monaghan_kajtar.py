@@ -41,8 +41,10 @@ def acceleration(i, j, r, w, xij, vij, gradw, m, h, params):  # type: ignore[no-
 
 
 class MonaghanKajtarParameters(Parameters):
-    strength: float | None = Field(None, gt=0, description="K (m^2/s^2); default g D with D the fluid height")
-    spacing_ratio: float = Field(3.0, ge=1.0, le=8.0, description="beta = dx / (wall particle spacing)")
+    strength: float | None = Field(None, gt=0, json_schema_extra={"unit": "m^2/s^2"},
+                                   description="K (m^2/s^2); default g D with D the fluid height")
+    spacing_ratio: float = Field(3.0, ge=1.0, le=8.0, json_schema_extra={"unit": "1"},
+                                 description="beta = dx / (wall particle spacing)")
 
 
 class MonaghanKajtar(BoundaryPlugin):

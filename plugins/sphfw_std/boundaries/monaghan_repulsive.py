@@ -28,10 +28,12 @@ def acceleration(i, j, r, w, xij, vij, gradw, params):  # type: ignore[no-untype
 
 
 class MonaghanRepulsiveParameters(Parameters):
-    strength: float | None = Field(None, gt=0, description="D (m^2/s^2); default c0^2/40, i.e. 5 g H for the default c0")
-    r0: float | None = Field(None, gt=0, description="cut-off distance (m); default the particle spacing dx")
-    n1: float = Field(12.0, gt=0, description="repulsive exponent")
-    n2: float = Field(4.0, gt=0, description="attractive exponent, below n1")
+    strength: float | None = Field(None, gt=0, json_schema_extra={"unit": "m^2/s^2"},
+                                   description="D (m^2/s^2); default c0^2/40, i.e. 5 g H for the default c0")
+    r0: float | None = Field(None, gt=0, json_schema_extra={"unit": "m"},
+                             description="cut-off distance (m); default the particle spacing dx")
+    n1: float = Field(12.0, gt=0, json_schema_extra={"unit": "1"}, description="repulsive exponent")
+    n2: float = Field(4.0, gt=0, json_schema_extra={"unit": "1"}, description="attractive exponent, below n1")
 
     @model_validator(mode="after")
     def _repulsive(self) -> MonaghanRepulsiveParameters:

@@ -46,7 +46,8 @@ def density_diffusion(i, j, r, w, xij, vij, gradw, rho, m, h, kind, params):  # 
 
 
 class DensityDiffusionParameters(Parameters):
-    delta: float = Field(0.1, ge=0.0, le=1.0, description="dimensionless diffusion coefficient (0.1 usual)")
+    delta: float = Field(0.1, ge=0.0, le=1.0, json_schema_extra={"unit": "1"},
+                         description="dimensionless diffusion coefficient (0.1 usual)")
 
 
 class MolteniColagrossi(DensityDiffusionPlugin):

@@ -28,7 +28,8 @@ from .._density_rate import check_density_rate
 
 
 class ReinitialisationParameters(Parameters):
-    every: int = Field(30, ge=1, description="steps between two re-initialisations of the density")
+    every: int = Field(30, ge=1, json_schema_extra={"unit": "1"},
+                       description="steps between two re-initialisations of the density")
 
 
 @njit(inline="always")

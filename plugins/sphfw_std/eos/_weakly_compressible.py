@@ -15,10 +15,13 @@ C0_FACTOR = 10.0
 
 
 class WeaklyCompressibleParameters(Parameters):
-    c0: Optional[float] = Field(None, gt=0, description="reference sound speed (m/s); default 10 sqrt(2 g H)")
-    background_pressure: float = Field(0.0, description="pressure added everywhere (Pa)")
+    c0: Optional[float] = Field(None, gt=0, json_schema_extra={"unit": "m/s"},
+                                description="reference sound speed (m/s); default 10 sqrt(2 g H)")
+    background_pressure: float = Field(0.0, json_schema_extra={"unit": "Pa"},
+                                       description="pressure added everywhere (Pa)")
     pressure_floor: Optional[float] = Field(
-        None, description="lowest pressure (Pa), e.g. 0 to remove tension at a free surface; default none"
+        None, json_schema_extra={"unit": "Pa"},
+        description="lowest pressure (Pa), e.g. 0 to remove tension at a free surface; default none"
     )
 
 

@@ -47,8 +47,10 @@ def wall_state(i, p, rho, params):  # type: ignore[no-untyped-def]
 
 
 class EDACParameters(Parameters):
-    c0: Optional[float] = Field(None, gt=0, description="artificial sound speed (m/s); default 10 sqrt(2 g H)")
-    alpha: float = Field(0.5, gt=0.0, le=5.0, description="alpha_e of the damping viscosity nu_e = alpha_e h c0 / 8")
+    c0: Optional[float] = Field(None, gt=0, json_schema_extra={"unit": "m/s"},
+                                description="artificial sound speed (m/s); default 10 sqrt(2 g H)")
+    alpha: float = Field(0.5, gt=0.0, le=5.0, json_schema_extra={"unit": "1"},
+                         description="alpha_e of the damping viscosity nu_e = alpha_e h c0 / 8")
 
 
 class EDAC(WeaklyCompressibleEOS):

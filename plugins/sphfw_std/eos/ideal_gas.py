@@ -14,7 +14,7 @@ from ._gas import GasEOS
 
 
 class IdealGasParameters(Parameters):
-    gamma: float = Field(1.4, gt=1.0, le=5.0, description="ratio of specific heats")
+    gamma: float = Field(1.4, gt=1.0, le=5.0, json_schema_extra={"unit": "1"}, description="ratio of specific heats")
 
 
 class IdealGas(GasEOS):

@@ -14,8 +14,8 @@ from ._gas import GasEOS
 
 
 class StiffenedGasParameters(Parameters):
-    gamma: float = Field(4.4, gt=1.0, le=10.0, description="ratio of specific heats")
-    p_inf: float = Field(6.0e8, ge=0.0, description="stiffening pressure (Pa)")
+    gamma: float = Field(4.4, gt=1.0, le=10.0, json_schema_extra={"unit": "1"}, description="ratio of specific heats")
+    p_inf: float = Field(6.0e8, ge=0.0, json_schema_extra={"unit": "Pa"}, description="stiffening pressure (Pa)")
 
 
 class StiffenedGas(GasEOS):

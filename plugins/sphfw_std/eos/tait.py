@@ -35,7 +35,7 @@ def wall_state(i, p, rho, params):  # type: ignore[no-untyped-def]
 
 
 class TaitParameters(WeaklyCompressibleParameters):
-    gamma: float = Field(7.0, ge=1.0, le=10.0, description="polytropic exponent")
+    gamma: float = Field(7.0, ge=1.0, le=10.0, json_schema_extra={"unit": "1"}, description="polytropic exponent")
 
 
 class Tait(WeaklyCompressibleEOS):

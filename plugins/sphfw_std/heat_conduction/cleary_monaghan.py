@@ -31,8 +31,10 @@ def conduction(i, j, r, w, xij, vij, gradw, rho, m, h, e, kind, params):  # type
 
 
 class ClearyMonaghanParameters(Parameters):
-    conductivity: float = Field(gt=0.0, description="thermal conductivity k (W/(m K))")
-    specific_heat: float = Field(gt=0.0, description="specific heat c_v (J/(kg K)), T = e / c_v")
+    conductivity: float = Field(gt=0.0, json_schema_extra={"unit": "W/(m K)"},
+                                description="thermal conductivity k (W/(m K))")
+    specific_heat: float = Field(gt=0.0, json_schema_extra={"unit": "J/(kg K)"},
+                                 description="specific heat c_v (J/(kg K)), T = e / c_v")
 
 
 class ClearyMonaghan(HeatConductionPlugin):

@@ -14,9 +14,9 @@ from sphfw.plugin import EOSPlugin, InitialConditionPlugin, Parameters, SceneCon
 
 
 class SoundWaveParameters(Parameters):
-    amplitude: float = Field(0.01, gt=0, description="velocity amplitude A (m/s)")
-    wavelength: float = Field(1.0, gt=0, description="wavelength lambda (m)")
-    origin: float = Field(0.0, description="x0 (m)")
+    amplitude: float = Field(0.01, gt=0, json_schema_extra={"unit": "m/s"}, description="velocity amplitude A (m/s)")
+    wavelength: float = Field(1.0, gt=0, json_schema_extra={"unit": "m"}, description="wavelength lambda (m)")
+    origin: float = Field(0.0, json_schema_extra={"unit": "m"}, description="x0 (m)")
 
 
 class SoundWave(InitialConditionPlugin):

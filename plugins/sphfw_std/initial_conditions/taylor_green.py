@@ -18,10 +18,11 @@ from sphfw.plugin import EOSPlugin, InitialConditionPlugin, Parameters, SceneCon
 
 
 class TaylorGreenParameters(Parameters):
-    velocity: float = Field(1.0, gt=0, description="velocity amplitude U (m/s)")
-    length: float = Field(1.0, gt=0, description="box side L, one vortex pair per side (m)")
+    velocity: float = Field(1.0, gt=0, json_schema_extra={"unit": "m/s"}, description="velocity amplitude U (m/s)")
+    length: float = Field(1.0, gt=0, json_schema_extra={"unit": "m"},
+                          description="box side L, one vortex pair per side (m)")
     origin: list[float] = Field(default_factory=lambda: [0.0, 0.0], min_length=2, max_length=2,
-                                description="x, y of the box's lower corner (m)")
+                                json_schema_extra={"unit": "m"}, description="x, y of the box's lower corner (m)")
 
 
 class TaylorGreen(InitialConditionPlugin):

@@ -21,7 +21,8 @@ MEMORY = "verlet_previous_"
 
 
 class VerletParameters(Parameters):
-    euler_every: int = Field(40, ge=1, description="steps between two Euler steps (SPHysics and DualSPHysics: 40)")
+    euler_every: int = Field(40, ge=1, json_schema_extra={"unit": "1"},
+                             description="steps between two Euler steps (SPHysics and DualSPHysics: 40)")
 
 
 class Verlet(IntegratorPlugin):

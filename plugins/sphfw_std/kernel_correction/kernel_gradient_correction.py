@@ -92,7 +92,8 @@ def corrected_gradient(i, j, r, w, xij, vij, gradw, kernel_correction, params): 
 
 class KernelGradientCorrectionParameters(Parameters):
     form: Literal["particle", "symmetric"] = Field(
-        "particle", description="L_i grad W (first-order consistent) or (L_i + L_j)/2 grad W (conservative)")
+        "particle", json_schema_extra={"unit": "-"},
+        description="L_i grad W (first-order consistent) or (L_i + L_j)/2 grad W (conservative)")
 
 
 class KernelGradientCorrection(KernelCorrectionPlugin):

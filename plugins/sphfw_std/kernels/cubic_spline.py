@@ -52,6 +52,7 @@ def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
 class CubicSplineParameters(Parameters):
     h_factor: float = Field(
         1.3, gt=0.5, le=3.0,
+        json_schema_extra={"unit": "1"},
         description="smoothing length over particle spacing, h = h_factor dx; default 1.3 "
         "(the width of the dam-break validation)",
     )

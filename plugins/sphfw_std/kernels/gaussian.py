@@ -56,6 +56,7 @@ def dshape(q, dim):  # type: ignore[no-untyped-def]
 class GaussianParameters(Parameters):
     h_factor: float = Field(
         1.0, gt=0.5, le=3.0,
+        json_schema_extra={"unit": "1"},
         description="smoothing length over particle spacing, h = h_factor dx; default 1.0 "
         "(support radius 3 dx, as for the quintic spline)",
     )

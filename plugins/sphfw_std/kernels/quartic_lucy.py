@@ -51,6 +51,7 @@ def dshape(q, dim):  # type: ignore[no-untyped-def]
 class QuarticLucyParameters(Parameters):
     h_factor: float = Field(
         1.5, gt=0.5, le=3.0,
+        json_schema_extra={"unit": "1"},
         description="smoothing length over particle spacing, h = h_factor dx (Lucy's support radius "
         "h_L = 2h); default 1.5, as for Wendland C2",
     )

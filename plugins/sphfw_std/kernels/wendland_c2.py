@@ -48,6 +48,7 @@ def dshape(q, dim):  # type: ignore[no-untyped-def]
 class WendlandC2Parameters(Parameters):
     h_factor: float = Field(
         1.5, gt=0.5, le=3.0,
+        json_schema_extra={"unit": "1"},
         description="smoothing length over particle spacing, h = h_factor dx; default 1.5 "
         "(support radius 3 dx, the width of the hydrostatic-tank validation)",
     )

@@ -57,6 +57,7 @@ def dshape(q, dim):  # type: ignore[no-untyped-def]
 class WendlandC4Parameters(Parameters):
     h_factor: float = Field(
         1.7, gt=0.5, le=3.0,
+        json_schema_extra={"unit": "1"},
         description="smoothing length over particle spacing, h = h_factor dx; default 1.7 "
         "(the standard deviation of Wendland C2 at h = 1.5 dx in 2D/3D)",
     )

@@ -26,6 +26,7 @@ MEASURED = Path(__file__).resolve().parents[1] / "data" / "martin_moyce_1952_a2.
 
 class DamBreakFrontParameters(Parameters):
     window: list[float] = Field(default_factory=lambda: [0.8, 2.5], min_length=2, max_length=2,
+                                json_schema_extra={"unit": "1"},
                                 description="[T_min, T_max] of the measurements compared (T = t sqrt(2 g / a))")
 
 

@@ -31,7 +31,8 @@ so at any output after the first step the truncation is far below the SPH error.
 
 
 class PoiseuilleProfileParameters(Parameters):
-    wall_offset: float = Field(0.5, ge=0.0, description="no-slip lines this many dx outside the channel walls' box")
+    wall_offset: float = Field(0.5, ge=0.0, json_schema_extra={"unit": "1"},
+                               description="no-slip lines this many dx outside the channel walls' box")
 
 
 def start_up_velocity(s: np.ndarray, t: float, width: float, force: float, nu: float) -> np.ndarray:

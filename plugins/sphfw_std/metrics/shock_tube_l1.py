@@ -23,8 +23,10 @@ SNAPSHOT_FIELDS = {"density": "rho", "velocity": "v", "pressure": "p"}
 
 
 class ShockTubeL1Parameters(Parameters):
-    field: Literal["density", "velocity", "pressure"] = Field("density", description="the field compared")
+    field: Literal["density", "velocity", "pressure"] = Field("density", json_schema_extra={"unit": "-"},
+                                                              description="the field compared")
     window: list[float] = Field(default_factory=lambda: [0.1, 0.9], min_length=2, max_length=2,
+                                json_schema_extra={"unit": "m"},
                                 description="[x_min, x_max] of the particles compared (m): away from the free ends")
 
 

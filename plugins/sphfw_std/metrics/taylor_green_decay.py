@@ -20,7 +20,8 @@ from ._taylor_green import vortex_and_viscosity
 
 
 class TaylorGreenDecayParameters(Parameters):
-    after: float = Field(0.0, ge=0.0, description="fit the outputs after this time (s): skip the start-up transient")
+    after: float = Field(0.0, ge=0.0, json_schema_extra={"unit": "s"},
+                         description="fit the outputs after this time (s): skip the start-up transient")
 
 
 class TaylorGreenDecay(MetricPlugin):

@@ -14,7 +14,8 @@ from sphfw.plugin import NeighbourSearchPlugin, Parameters, SceneContext
 
 
 class AllPairsParameters(Parameters):
-    max_particles: int = Field(20_000, ge=1, le=200_000, description="refuse scenes with more particles (cost ~ N^2)")
+    max_particles: int = Field(20_000, ge=1, le=200_000, json_schema_extra={"unit": "1"},
+                               description="refuse scenes with more particles (cost ~ N^2)")
 
 
 class AllPairs(NeighbourSearchPlugin):

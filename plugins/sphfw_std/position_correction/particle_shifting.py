@@ -41,14 +41,18 @@ from sphfw.vector import dot, row, scaled
 
 
 class ParticleShiftingParameters(Parameters):
-    coefficient: float = Field(2.0, gt=0.0, le=6.0, description="A in D = A h |v| dt")
+    coefficient: float = Field(2.0, gt=0.0, le=6.0, json_schema_extra={"unit": "1"}, description="A in D = A h |v| dt")
     reference_speed: float | None = Field(
-        None, gt=0.0, description="U (m/s): D = A h U dt for every particle instead of its own speed |v_i| "
-                                  "(the delta+-SPH form with U the largest flow speed); default the particle's speed")
-    tensile_weight: float = Field(0.2, ge=0.0, le=1.0, description="R of the tensile term")
-    tensile_exponent: float = Field(4.0, ge=1.0, le=8.0, description="n of the tensile term")
-    correct_velocity: bool = Field(True, description="add (delta u . grad) v to dv/dt: the velocity a particle "
-                                                     "carries follows the flow field to where it is shifted")
+        None, gt=0.0, json_schema_extra={"unit": "m/s"},
+        description="U (m/s): D = A h U dt for every particle instead of its own speed |v_i| "
+                    "(the delta+-SPH form with U the largest flow speed); default the particle's speed")
+    tensile_weight: float = Field(0.2, ge=0.0, le=1.0, json_schema_extra={"unit": "1"},
+                                  description="R of the tensile term")
+    tensile_exponent: float = Field(4.0, ge=1.0, le=8.0, json_schema_extra={"unit": "1"},
+                                    description="n of the tensile term")
+    correct_velocity: bool = Field(True, json_schema_extra={"unit": "-"},
+                                   description="add (delta u . grad) v to dv/dt: the velocity a particle "
+                                               "carries follows the flow field to where it is shifted")
 
 
 @njit(inline="always")

@@ -70,8 +70,10 @@ def stress_acceleration(i, j, r, w, xij, vij, gradw, v, rho, m, transport_offset
 
 class TransportVelocityParameters(Parameters):
     background_pressure: float | None = Field(
-        None, gt=0.0, description="p_b (Pa); default rho0 c0^2 with c0 the EOS reference sound speed")
-    stress_term: bool = Field(True, description="add the divergence of A = rho v (v~ - v) to dv/dt (Adami et al.'s eq 10)")
+        None, gt=0.0, json_schema_extra={"unit": "Pa"},
+        description="p_b (Pa); default rho0 c0^2 with c0 the EOS reference sound speed")
+    stress_term: bool = Field(True, json_schema_extra={"unit": "-"},
+                              description="add the divergence of A = rho v (v~ - v) to dv/dt (Adami et al.'s eq 10)")
 
 
 class TransportVelocity(PositionCorrectionPlugin):

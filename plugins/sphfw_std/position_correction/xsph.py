@@ -21,7 +21,8 @@ from .._monaghan import inverse_mean_density
 
 
 class XSPHParameters(Parameters):
-    epsilon: float = Field(0.5, ge=0.0, le=1.0, description="weight of the neighbours' average velocity")
+    epsilon: float = Field(0.5, ge=0.0, le=1.0, json_schema_extra={"unit": "1"},
+                           description="weight of the neighbours' average velocity")
 
 
 @njit(inline="always")

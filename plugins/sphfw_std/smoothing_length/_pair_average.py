@@ -11,6 +11,7 @@ from sphfw.plugin import Parameters
 class VariableSmoothingParameters(Parameters):
     pair_average: Literal["mean_h", "mean_kernel"] = Field(
         "mean_h",
+        json_schema_extra={"unit": "-"},
         description="mean_h: W(r, (h_i + h_j)/2); mean_kernel: (W(r, h_i) + W(r, h_j))/2 "
         "(Hernquist & Katz 1989); both keep the pair forces antisymmetric",
     )

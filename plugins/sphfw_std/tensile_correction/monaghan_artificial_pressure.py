@@ -20,9 +20,11 @@ from sphfw.plugin import Parameters, SceneContext, TensileCorrectionPlugin, Term
 
 
 class ArtificialPressureParameters(Parameters):
-    exponent: float = Field(4.0, gt=0.0, description="n of f_ij^n")
-    epsilon_negative: float = Field(0.2, ge=0.0, description="eps for particles in tension (p < 0)")
-    epsilon_positive: float = Field(0.01, ge=0.0, description="eps for particles in compression (p >= 0)")
+    exponent: float = Field(4.0, gt=0.0, json_schema_extra={"unit": "1"}, description="n of f_ij^n")
+    epsilon_negative: float = Field(0.2, ge=0.0, json_schema_extra={"unit": "1"},
+                                    description="eps for particles in tension (p < 0)")
+    epsilon_positive: float = Field(0.01, ge=0.0, json_schema_extra={"unit": "1"},
+                                    description="eps for particles in compression (p >= 0)")
 
 
 @njit(inline="always")

@@ -53,13 +53,17 @@ def fluid_limits(kind, h, c, vsig, dv):  # type: ignore[no-untyped-def]
 
 class CFLParameters(Parameters):
     cfl: float | None = Field(
-        None, gt=0.0, le=4.0, description="Courant number applied to the acoustic and force conditions; default the "
-                                          "integrator's (0.25; euler 0.075)")
-    diffusive_coefficient: float = Field(0.125, gt=0.0, le=1.0, description="coefficient of h^2/D (D: viscosity or diffusivity)")
-    energy_coefficient: float | None = Field(0.3, gt=0.0, le=1.0, description="largest fraction by which a particle's "
+        None, gt=0.0, le=4.0, json_schema_extra={"unit": "1"},
+        description="Courant number applied to the acoustic and force conditions; default the "
+                    "integrator's (0.25; euler 0.075)")
+    diffusive_coefficient: float = Field(0.125, gt=0.0, le=1.0, json_schema_extra={"unit": "1"},
+                                         description="coefficient of h^2/D (D: viscosity or diffusivity)")
+    energy_coefficient: float | None = Field(0.3, gt=0.0, le=1.0, json_schema_extra={"unit": "1"},
+                                             description="largest fraction by which a particle's "
                                              "internal energy may change in one step, when the energy is evolved; "
                                              "null: no energy condition")
-    energy_floor: float = Field(0.1, gt=0.0, le=1.0, description="energy scale added to |e| in the energy condition, as a "
+    energy_floor: float = Field(0.1, gt=0.0, le=1.0, json_schema_extra={"unit": "1"},
+                                description="energy scale added to |e| in the energy condition, as a "
                                 "fraction of the mean |e| of the fluid")
 
 

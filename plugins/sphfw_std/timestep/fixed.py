@@ -13,7 +13,7 @@ from sphfw.plugin import Parameters, SceneContext, TimestepPlugin
 
 
 class FixedParameters(Parameters):
-    dt: float = Field(gt=0.0, description="the time step (s)")
+    dt: float = Field(gt=0.0, json_schema_extra={"unit": "s"}, description="the time step (s)")
 
 
 class Fixed(TimestepPlugin):

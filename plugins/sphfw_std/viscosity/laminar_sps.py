@@ -68,9 +68,12 @@ def sps_acceleration(i, j, r, w, xij, vij, gradw, rho, m, sps_stress, params):  
 
 
 class LaminarSPSParameters(MorrisLaminarParameters):
-    smagorinsky: float = Field(0.12, gt=0.0, le=1.0, description="C_s of the eddy viscosity")
-    yoshizawa: float = Field(0.0066, ge=0.0, le=1.0, description="C_I of the isotropic SPS stress")
-    filter_width: float | None = Field(None, gt=0.0, description="Delta (m); default the particle spacing dx")
+    smagorinsky: float = Field(0.12, gt=0.0, le=1.0, json_schema_extra={"unit": "1"},
+                               description="C_s of the eddy viscosity")
+    yoshizawa: float = Field(0.0066, ge=0.0, le=1.0, json_schema_extra={"unit": "1"},
+                             description="C_I of the isotropic SPS stress")
+    filter_width: float | None = Field(None, gt=0.0, json_schema_extra={"unit": "m"},
+                                       description="Delta (m); default the particle spacing dx")
 
 
 class LaminarSPS(MorrisLaminar):

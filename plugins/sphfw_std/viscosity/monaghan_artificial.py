@@ -43,8 +43,9 @@ def heating(i, j, r, w, xij, vij, gradw, rho, c, h, m, kind, params):  # type: i
 
 
 class MonaghanArtificialParameters(Parameters):
-    alpha: float = Field(0.1, ge=0.0, le=5.0, description="linear (bulk) coefficient")
-    beta: float = Field(0.0, ge=0.0, le=10.0, description="quadratic (von Neumann-Richtmyer) coefficient")
+    alpha: float = Field(0.1, ge=0.0, le=5.0, json_schema_extra={"unit": "1"}, description="linear (bulk) coefficient")
+    beta: float = Field(0.0, ge=0.0, le=10.0, json_schema_extra={"unit": "1"},
+                        description="quadratic (von Neumann-Richtmyer) coefficient")
 
 
 class MonaghanArtificial(ViscosityPlugin):

@@ -37,7 +37,8 @@ def heating(i, j, r, w, xij, vij, gradw, rho, h, m, kind, params):  # type: igno
 
 
 class MorrisLaminarParameters(Parameters):
-    nu: float = Field(1.0e-6, gt=0.0, description="kinematic viscosity (m^2/s); default water at 20 C")
+    nu: float = Field(1.0e-6, gt=0.0, json_schema_extra={"unit": "m^2/s"},
+                      description="kinematic viscosity (m^2/s); default water at 20 C")
 
 
 class MorrisLaminar(ViscosityPlugin):

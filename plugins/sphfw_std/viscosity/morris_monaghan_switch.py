@@ -59,10 +59,12 @@ def heating(i, j, r, w, xij, vij, gradw, rho, c, h, m, kind, av_alpha, params): 
 
 
 class MorrisMonaghanSwitchParameters(Parameters):
-    alpha_min: float = Field(0.1, ge=0.0, le=5.0, description="alpha far from shocks")
-    alpha_max: float = Field(1.0, gt=0.0, le=5.0, description="alpha the source drives towards in compression")
-    decay: float = Field(0.2, gt=0.0, le=1.0, description="C in the decay time tau = h / (C c)")
-    beta_ratio: float = Field(2.0, ge=0.0, le=10.0, description="beta_ij / alpha_ij")
+    alpha_min: float = Field(0.1, ge=0.0, le=5.0, json_schema_extra={"unit": "1"}, description="alpha far from shocks")
+    alpha_max: float = Field(1.0, gt=0.0, le=5.0, json_schema_extra={"unit": "1"},
+                             description="alpha the source drives towards in compression")
+    decay: float = Field(0.2, gt=0.0, le=1.0, json_schema_extra={"unit": "1"},
+                         description="C in the decay time tau = h / (C c)")
+    beta_ratio: float = Field(2.0, ge=0.0, le=10.0, json_schema_extra={"unit": "1"}, description="beta_ij / alpha_ij")
 
     @model_validator(mode="after")
     def _ordered(self) -> MorrisMonaghanSwitchParameters:

@@ -118,9 +118,11 @@ def laplacian_heating(i, j, r, w, xij, vij, gradw, rho, h, m, kind, params):  # 
 
 
 class NewtonianStressParameters(Parameters):
-    nu: float = Field(1.0e-6, gt=0.0, description="kinematic viscosity (m^2/s); default water at 20 C")
+    nu: float = Field(1.0e-6, gt=0.0, json_schema_extra={"unit": "m^2/s"},
+                      description="kinematic viscosity (m^2/s); default water at 20 C")
     laplacian: Literal["morris", "stress"] = Field(
-        "morris", description="discretisation of the mu lap v part: Morris' pair Laplacian or the particle stress"
+        "morris", json_schema_extra={"unit": "-"},
+        description="discretisation of the mu lap v part: Morris' pair Laplacian or the particle stress"
     )
 
 
