@@ -297,10 +297,12 @@ def check_scene(cfg: ResolvedConfig) -> None:
         raise ConfigError(message if message.startswith(cfg.source) else f"{cfg.source}: {message}") from None
 
 
-def fluid_surface(cfg: ResolvedConfig, up: np.ndarray, x: np.ndarray) -> np.ndarray:
+def fluid_surface(cfg: ResolvedConfig, up: np.ndarray, x: np.ndarray, reach: float) -> np.ndarray:
     """Height of the free surface above each point: the highest top of the fluid blocks over it,
-    or, for a point beside every block (a side wall), of the nearest blocks. With gravity along
-    no axis, the highest top of all blocks."""
+    or, for a point beside every block within ``reach`` of one (a side wall), of the nearest
+    blocks; -inf (dry) for a point farther than that from every block (the floor and far wall of
+    a dam break, which no fluid reaches at t = 0). With gravity along no axis, the highest top of
+    all blocks."""
     blocks = cfg.scene.fluid
     tops = np.array([max(np.array(b.box.lower) @ up, np.array(b.box.upper) @ up) for b in blocks])
     vertical = np.flatnonzero(np.isclose(np.abs(up), 1.0))
@@ -312,17 +314,21 @@ def fluid_surface(cfg: ResolvedConfig, up: np.ndarray, x: np.ndarray) -> np.ndar
         lower, upper = np.array(b.box.lower)[across], np.array(b.box.upper)[across]
         outside = np.maximum(lower - x[:, across], 0.0) + np.maximum(x[:, across] - upper, 0.0)
         gap[k] = np.sqrt((outside**2).sum(axis=1))
-    nearest = gap <= gap.min(axis=0) + 1e-12
+    closest = gap.min(axis=0)
+    nearest = (gap <= closest + 1e-12) & (closest <= reach)
     return np.where(nearest, tops[:, None], -np.inf).max(axis=0)
 
 
 def hydrostatic_density(cfg: ResolvedConfig, ctx: SceneContext, x: np.ndarray) -> np.ndarray:
     """Density at rest under gravity: the EOS inverted at p = rho0 |g| depth below the surface of
     the water over each particle (zero above it): a reservoir next to a shallower basin starts
-    with each at its own depth."""
+    with each at its own depth, and a wall particle farther than the kernel support from every
+    fluid block at ambient pressure (it has no fluid neighbour to hold it up)."""
     g = np.asarray(ctx.gravity)
     up = -g / np.linalg.norm(g)
-    depth = np.maximum(fluid_surface(cfg, up, x) - x @ up, 0.0)
+    kernel = cfg.plugins["kernel"]
+    assert isinstance(kernel, KernelPlugin)
+    depth = np.maximum(fluid_surface(cfg, up, x, kernel.support * ctx.h) - x @ up, 0.0)
     eos = cfg.plugins["eos"]
     assert isinstance(eos, EOSPlugin)
     return eos.density_for_pressure(ctx.rho0 * np.linalg.norm(g) * depth, ctx)
