@@ -305,6 +305,23 @@ class LoopShape:
     fields: tuple[str, ...]
 
 
+def _point_weights_function(shape: LoopShape) -> str:
+    """Kernel weights at arbitrary points (probes): for each neighbour j of point p,
+    V_j W(x_p - x_j, h_j) with V_j = m_j / rho_j; the Shepard normalisation is the caller's. The
+    scheme's own kernel and minimum image, compiled only if a run samples probes."""
+    separation = "\n".join(" " * 12 + line for line in _pair_separation(shape.dim, shape.periodic, "points"))
+    r2 = " + ".join(f"xij_{d} * xij_{d}" for d in range(shape.dim))
+    return f'''@njit({PASS_OPTIONS})
+def point_weights(points, nbr_start, nbr_index, x, h, m, rho, period, kernel_sigma, weights):
+    for i in prange(points.shape[0]):
+        for k in range(nbr_start[i], nbr_start[i + 1]):
+            j = nbr_index[k]
+{separation}
+            inv_h = 1.0 / h[j]
+            q = np.sqrt({r2}) * inv_h
+            weights[k] = m[j] / rho[j] * kernel_sigma * {' * '.join(['inv_h'] * shape.dim)} * kernel_shape(q, DIM)'''
+
+
 def _neighbour_loop(shape: LoopShape, body: list[str], skip_self: bool, gradient: _BoundTerm | None = None,
                     origin: str = "x") -> list[str]:
     """Lines walking particle i's neighbour list and computing the pair quantities, the kernel
@@ -595,7 +612,8 @@ OUTSIDE = {OUTSIDE}
 SUPPORT = {float(kernel.support)!r}
 '''
     all_passes = passes + [p for plans in periodic_passes.values() for p in plans]
-    parts = [header, _kernel_pair_function(dimension, kernel.dshape_over_q is not None), *(_pass_source(p, shape, families) for p in all_passes)]
+    parts = [header, _kernel_pair_function(dimension, kernel.dshape_over_q is not None), *(_pass_source(p, shape, families) for p in all_passes),
+             _point_weights_function(shape)]
     source = "\n\n\n".join(p.strip("\n") for p in parts if p) + "\n"
     deps = _package_sources(funcs)
     digest = hashlib.sha256()

@@ -71,14 +71,23 @@ overrides_option = click.option(
 @click.option("-o", "--outdir", type=click.Path(file_okay=False, path_type=Path), help="output folder")
 @overrides_option
 @click.option("--progress/--no-progress", default=None, help="show the progress bar (default: run.progress)")
+@click.option("--resume", type=click.Path(file_okay=False, path_type=Path), metavar="OUTDIR",
+              help="continue the stopped run in OUTDIR from its checkpoint, bit for bit as if it had not stopped")
 @_reported
-def run(config: Path, outdir: Path | None, overrides: tuple[str, ...], progress: bool | None) -> None:
-    """Run the scene described by CONFIG."""
+def run(config: Path, outdir: Path | None, overrides: tuple[str, ...], progress: bool | None,
+        resume: Path | None) -> None:
+    """Run the scene described by CONFIG.
+
+    SIGINT (Ctrl-C) or SIGTERM writes a checkpoint within 20 steps and stops; a second Ctrl-C
+    stops at once.
+    """
     from .config import load_config
     from .runner import run as run_config
 
+    if resume is not None and outdir is not None and outdir != resume:
+        raise click.UsageError("--resume OUTDIR continues the run in OUTDIR; leave out -o or give the same folder")
     cfg = load_config(config, list(overrides))
-    result = run_config(cfg, outdir, progress)
+    result = run_config(cfg, resume or outdir, progress, resume=resume is not None, handle_signals=True)
     click.echo(
         f"sphfw: {result.steps} steps to t = {result.time:.4g} s, {result.particles} particles, "
         f"{result.particle_steps_per_second / 1e6:.2f} M particle-steps/s "
@@ -161,3 +170,88 @@ def schema() -> None:
     click.echo(json.dumps(json_schema(), indent=2))
 
 
+@main.command()
+@click.argument("run_dir", metavar="RUN", type=click.Path(path_type=Path))
+@click.option("--field", default="p", show_default=True,
+              help="field to colour by: p, rho, v (magnitude), v_x, e, h, m, ... (an unknown name lists them)")
+@click.option("--time", "time", type=float, help="draw the snapshot nearest this time (s) (default: the last)")
+@click.option("--diagnostics", is_flag=True, help="draw the diagnostics over time instead (energies, dt, mass)")
+@click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path),
+              help="image file: .png, .pdf, .svg, .jpg (default RUN/plot_<field>_<time>.png, RUN/diagnostics.png)")
+@click.option("--vmin", type=float, help="lower end of the colour range (default: the fluid's 1st percentile)")
+@click.option("--vmax", type=float, help="upper end of the colour range (default: the fluid's 99th percentile)")
+@click.option("--dpi", type=click.FloatRange(min=10), default=150, show_default=True, help="resolution of the image")
+@_reported
+def plot(run_dir: Path, field: str, time: float | None, diagnostics: bool, output: Path | None, vmin: float | None,
+         vmax: float | None, dpi: float) -> None:
+    """Draw a snapshot of the run folder RUN: fluid particles coloured by a field, walls in grey."""
+    from .plotting import plot_diagnostics, plot_field
+
+    if diagnostics:
+        written = plot_diagnostics(run_dir, output, dpi=dpi)
+        click.echo(f"sphfw plot: wrote the diagnostics of {run_dir} to {written}", err=True)
+        return
+    written = plot_field(run_dir, field, time, output, vmin=vmin, vmax=vmax, dpi=dpi)
+    click.echo(f"sphfw plot: wrote {field} of {run_dir} to {written}", err=True)
+
+
+@main.command()
+@click.argument("run_dir", metavar="RUN", type=click.Path(path_type=Path))
+@click.option("--field", default="p", show_default=True, help="field to colour by (as for sphfw plot)")
+@click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path),
+              help=".mp4 (needs ffmpeg: on PATH or from imageio-ffmpeg, else a .gif is written beside it) or .gif "
+                   "(default RUN/animation_<field>.mp4)")
+@click.option("--fps", type=click.FloatRange(min=0, min_open=True), default=10, show_default=True,
+              help="frames (snapshots) per second")
+@click.option("--vmin", type=float, help="lower end of the colour range (default: the 1st percentile over the run)")
+@click.option("--vmax", type=float, help="upper end of the colour range (default: the 99th percentile over the run)")
+@click.option("--dpi", type=click.FloatRange(min=10), default=100, show_default=True, help="resolution of the frames")
+@_reported
+def animate(run_dir: Path, field: str, output: Path | None, fps: float, vmin: float | None, vmax: float | None,
+            dpi: float) -> None:
+    """Animate every snapshot of the run folder RUN, one frame each, with a colour range fixed over the run."""
+    from .plotting import animate as animate_run
+
+    written = animate_run(run_dir, field, output, fps, vmin=vmin, vmax=vmax, dpi=dpi)
+    click.echo(f"sphfw animate: wrote {field} of {run_dir} to {written}", err=True)
+
+
+@main.command()
+@click.argument("run_dir", metavar="RUN", type=click.Path(path_type=Path))
+@click.option("--vtk", is_flag=True, help="VTK XML PolyData: a .vtp per snapshot and a .pvd with the times")
+@click.option("-o", "--outdir", type=click.Path(file_okay=False, path_type=Path), help="output folder (default RUN/vtk)")
+@_reported
+def export(run_dir: Path, vtk: bool, outdir: Path | None) -> None:
+    """Export the snapshots of the run folder RUN for other tools (ParaView: --vtk)."""
+    from .errors import ConfigError
+    from .export import export_vtk, snapshot_files
+
+    if not vtk:
+        raise ConfigError("sphfw export: choose a format: --vtk (the only one so far)")
+    pvd = export_vtk(run_dir, outdir)
+    count = len(snapshot_files(run_dir))
+    click.echo(f"sphfw export: wrote {count} VTK files and {pvd} (open it in ParaView)", err=True)
+
+
+def _scaffold_families() -> list[str]:
+    from .scaffold import SCAFFOLD_FAMILIES  # standard library only: cheap at start-up
+
+    return list(SCAFFOLD_FAMILIES)
+
+
+@main.command("new-plugin")
+@click.argument("name")
+@click.option("--family", required=True, type=click.Choice(_scaffold_families()), help="the plugin's family")
+@click.option("-o", "--outdir", type=click.Path(file_okay=False, path_type=Path), default=Path("."),
+              show_default=True, help="parent folder of the package folder NAME")
+@_reported
+def new_plugin(name: str, family: str, outdir: Path) -> None:
+    """Write a ready plugin package NAME/: pyproject.toml with the entry point, the plugin module,
+    a test running the family's shared checks (sphfw.testing), a README and an example config."""
+    from .scaffold import new_plugin as write_package
+
+    folder, files = write_package(family, name, outdir)
+    for path in files:
+        click.echo(folder / path)
+    click.echo(f"sphfw new-plugin: wrote the {family} plugin {name!r} in {folder}; next: pip install -e {folder}, "
+               f"python -m pytest {folder / 'tests'}, sphfw run {folder / (name + '.yaml')}", err=True)

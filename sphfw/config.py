@@ -56,16 +56,17 @@ class Strict(BaseModel):
 class Box(Strict):
     """An axis-aligned box [lower, upper] (m), one entry per dimension."""
 
-    lower: list[float] = Field(description="lower corner (m)")
-    upper: list[float] = Field(description="upper corner (m)")
+    lower: list[float] = Field(json_schema_extra={"unit": "m"}, description="lower corner (m)")
+    upper: list[float] = Field(json_schema_extra={"unit": "m"}, description="upper corner (m)")
 
 
 class Plane(Strict):
     """A 3D rectangle corner + s u + t v (0 <= s, t <= 1), u and v perpendicular; the fluid is on
     the side u x v points to, the wall rows behind it."""
 
-    corner: list[float] = Field(description="a corner of the rectangle (m)")
-    edges: list[list[float]] = Field(description="[u, v]: the two edges from the corner (m), perpendicular; "
+    corner: list[float] = Field(json_schema_extra={"unit": "m"}, description="a corner of the rectangle (m)")
+    edges: list[list[float]] = Field(json_schema_extra={"unit": "m"},
+                                     description="[u, v]: the two edges from the corner (m), perpendicular; "
                                                  "u x v points into the fluid (u along x, v along y: a floor)")
 
 
@@ -74,14 +75,19 @@ class FluidBlock(Strict):
 
     box: Box = Field(description="region filled with fluid particles on a lattice of spacing dx")
     shape: Literal["box", "ellipsoid"] = Field(
-        "box", description="fill the whole box, or only the ellipse (2D) or ellipsoid (3D) inscribed in it: a drop")
-    dx: float | None = Field(None, gt=0, description="particle spacing in this block (m); default scene.dx")
-    density: float | None = Field(None, gt=0, description="initial density (kg/m^3); default scene.rho0")
+        "box", json_schema_extra={"unit": "-"},
+        description="fill the whole box, or only the ellipse (2D) or ellipsoid (3D) inscribed in it: a drop")
+    dx: float | None = Field(None, gt=0, json_schema_extra={"unit": "m"},
+                             description="particle spacing in this block (m); default scene.dx")
+    density: float | None = Field(None, gt=0, json_schema_extra={"unit": "kg/m^3"},
+                                  description="initial density (kg/m^3); default scene.rho0")
     pressure: float | None = Field(
-        None, description="initial pressure above the background (Pa); sets the density (barotropic EOS) "
+        None, json_schema_extra={"unit": "Pa"},
+        description="initial pressure above the background (Pa); sets the density (barotropic EOS) "
         "or the internal energy (EOS of state p(rho, e)); default from scene.hydrostatic_start"
     )
-    velocity: list[float] | None = Field(None, description="initial velocity (m/s); default at rest")
+    velocity: list[float] | None = Field(None, json_schema_extra={"unit": "m/s"},
+                                         description="initial velocity (m/s); default at rest")
 
 
 class Motion(Strict):
@@ -89,13 +95,18 @@ class Motion(Strict):
     the box ``inner`` with them, move by the displacement s(t) and carry the velocity s'(t)."""
 
     law: Literal["constant_velocity", "sinusoidal"] = Field(
+        json_schema_extra={"unit": "-"},
         description="constant_velocity: s = velocity (t - start) while start <= t < stop; "
                     "sinusoidal: s = amplitude sin(2 pi (t - start) / period) from t = start")
-    velocity: list[float] | None = Field(None, description="constant_velocity: the wall's velocity (m/s)")
-    amplitude: list[float] | None = Field(None, description="sinusoidal: displacement amplitude per axis (m)")
-    period: float | None = Field(None, gt=0, description="sinusoidal: period (s)")
-    start: float = Field(0.0, ge=0, description="time the motion begins (s); the wall is at rest before")
-    stop: float | None = Field(None, gt=0, description="constant_velocity: time the wall stops (s); default never")
+    velocity: list[float] | None = Field(None, json_schema_extra={"unit": "m/s"},
+                                         description="constant_velocity: the wall's velocity (m/s)")
+    amplitude: list[float] | None = Field(None, json_schema_extra={"unit": "m"},
+                                          description="sinusoidal: displacement amplitude per axis (m)")
+    period: float | None = Field(None, gt=0, json_schema_extra={"unit": "s"}, description="sinusoidal: period (s)")
+    start: float = Field(0.0, ge=0, json_schema_extra={"unit": "s"},
+                         description="time the motion begins (s); the wall is at rest before")
+    stop: float | None = Field(None, gt=0, json_schema_extra={"unit": "s"},
+                               description="constant_velocity: time the wall stops (s); default never")
 
     def state(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(s(t), s'(t), s''(t)): the displacement from the wall's initial position, its velocity
@@ -121,12 +132,15 @@ class Tank(Strict):
 
     inner: Box | None = Field(None, description="the box the walls enclose (m); or give a polyline or a plane")
     polyline: list[list[float]] | None = Field(
-        None, description="2D: the vertices (m) of a wall line, e.g. a sloping beach; the walls lie on its side")
+        None, json_schema_extra={"unit": "m"},
+        description="2D: the vertices (m) of a wall line, e.g. a sloping beach; the walls lie on its side")
     side: Literal["left", "right"] = Field(
-        "right", description="polyline: the side of the walking direction (first vertex to last) the walls lie on")
+        "right", json_schema_extra={"unit": "-"},
+        description="polyline: the side of the walking direction (first vertex to last) the walls lie on")
     plane: Plane | None = Field(None, description="3D: a rectangle of wall, e.g. a sloping floor; the rows lie behind it")
-    layers: int = Field(3, ge=1, le=10, description="rows of boundary particles")
-    open: list[Side] = Field(default_factory=lambda: ["top"], description="box: sides without a wall")
+    layers: int = Field(3, ge=1, le=10, json_schema_extra={"unit": "1"}, description="rows of boundary particles")
+    open: list[Side] = Field(default_factory=lambda: ["top"], json_schema_extra={"unit": "-"},
+                             description="box: sides without a wall")
 
     def shape(self) -> geometry.BoxWall | geometry.PolylineWall | geometry.PlaneWall:
         """The wall's geometry (checked: exactly one of inner, polyline and plane is given)."""
@@ -137,7 +151,8 @@ class Tank(Strict):
             return geometry.PlaneWall(np.asarray(self.plane.corner, dtype=float), np.asarray(self.plane.edges, dtype=float))
         return geometry.PolylineWall(np.asarray(self.polyline, dtype=float), self.side)
     velocity: list[float] | None = Field(
-        None, description="velocity of the wall (m/s), e.g. a lid or a moving plate: its particles carry it "
+        None, json_schema_extra={"unit": "m/s"},
+        description="velocity of the wall (m/s), e.g. a lid or a moving plate: its particles carry it "
         "into the pair terms (no-slip viscosity) but keep their positions; default at rest"
     )
     motion: Motion | None = Field(None, description="a prescribed motion: the wall moves (a piston); default fixed")
@@ -148,24 +163,29 @@ class Domain(Strict):
     re-enters at the other; along the others a particle leaving the domain is taken out of the
     computation (counted in the diagnostics as ``particles_outside``)."""
 
-    lower: list[float] = Field(description="lower corner (m)")
-    upper: list[float] = Field(description="upper corner (m)")
-    periodic: list[bool] = Field(default_factory=list, description="per axis: periodic or not; default none")
+    lower: list[float] = Field(json_schema_extra={"unit": "m"}, description="lower corner (m)")
+    upper: list[float] = Field(json_schema_extra={"unit": "m"}, description="upper corner (m)")
+    periodic: list[bool] = Field(default_factory=list, json_schema_extra={"unit": "-"},
+                                 description="per axis: periodic or not; default none")
 
 
 class Scene(Strict):
-    dimension: Literal[1, 2, 3] = Field(description="spatial dimension")
-    dx: float = Field(gt=0, description="initial particle spacing (m)")
-    rho0: float = Field(1000.0, gt=0, description="reference density of the fluid (kg/m^3)")
-    gravity: list[float] | None = Field(None, description="body acceleration (m/s^2); zero if omitted")
+    dimension: Literal[1, 2, 3] = Field(json_schema_extra={"unit": "1"}, description="spatial dimension")
+    dx: float = Field(gt=0, json_schema_extra={"unit": "m"}, description="initial particle spacing (m)")
+    rho0: float = Field(1000.0, gt=0, json_schema_extra={"unit": "kg/m^3"},
+                        description="reference density of the fluid (kg/m^3)")
+    gravity: list[float] | None = Field(None, json_schema_extra={"unit": "m/s^2"},
+                                        description="body acceleration (m/s^2); zero if omitted")
     fluid: list[FluidBlock] = Field(min_length=1, description="fluid regions")
     walls: list[Tank] = Field(default_factory=list, description="wall regions")
     domain: Domain | None = Field(None, description="bounded or periodic domain; default unbounded")
     max_particles: int = Field(
-        10_000_000, ge=1, description="refuse scenes with more particles than this (a typo in dx must not exhaust memory)"
+        10_000_000, ge=1, json_schema_extra={"unit": "1"},
+        description="refuse scenes with more particles than this (a typo in dx must not exhaust memory)"
     )
     hydrostatic_start: bool = Field(
         True,
+        json_schema_extra={"unit": "-"},
         description="start at the hydrostatic pressure rho0 |g| depth below the fluid surface over each "
         "particle (the highest block top above it; beside every block, the nearest blocks'); "
         "(with summation density the first kernel sum then sets the density)",
@@ -176,7 +196,8 @@ Action = Literal["fail", "warn", "off"]
 
 
 class Check(Strict):
-    action: Action = Field(description="fail: stop the run (exit code 3); warn: log it once and go on; off")
+    action: Action = Field(json_schema_extra={"unit": "-"},
+                           description="fail: stop the run (exit code 3); warn: log it once and go on; off")
 
     @field_validator("action", mode="before")
     @classmethod
@@ -188,7 +209,7 @@ class Check(Strict):
 class FiniteCheck(Check):
     """NaN or Inf in any evolved field (positions, velocities, densities, energies, ...)."""
 
-    action: Action = "fail"
+    action: Action = Field("fail", json_schema_extra={"unit": "-"})
 
 
 class DensityCheck(Check):
@@ -198,9 +219,9 @@ class DensityCheck(Check):
     gives about that to a splash particle alone, and less means the density field is broken;
     a compression of 50 % is far beyond any weakly compressible flow (Tait, gamma = 7: p = 16 B)."""
 
-    action: Action = "fail"
-    lowest: float = Field(0.1, gt=0, lt=1, description="smallest rho / rho0 allowed")
-    highest: float = Field(1.5, gt=1, description="largest rho / rho0 allowed")
+    action: Action = Field("fail", json_schema_extra={"unit": "-"})
+    lowest: float = Field(0.1, gt=0, lt=1, json_schema_extra={"unit": "1"}, description="smallest rho / rho0 allowed")
+    highest: float = Field(1.5, gt=1, json_schema_extra={"unit": "1"}, description="largest rho / rho0 allowed")
 
 
 class MachCheck(Check):
@@ -208,21 +229,22 @@ class MachCheck(Check):
     Ma^2 (Monaghan 1994: Ma <= 0.1 keeps them near 1 %). Warns above ``warn_above``, acts above
     ``fail_above``; for weakly compressible EOS only."""
 
-    action: Action = "fail"
-    warn_above: float = Field(0.1, gt=0, description="Mach number that warns")
-    fail_above: float = Field(0.5, gt=0, description="Mach number the action applies to")
+    action: Action = Field("fail", json_schema_extra={"unit": "-"})
+    warn_above: float = Field(0.1, gt=0, json_schema_extra={"unit": "1"}, description="Mach number that warns")
+    fail_above: float = Field(0.5, gt=0, json_schema_extra={"unit": "1"},
+                              description="Mach number the action applies to")
 
 
 class DomainCheck(Check):
     """Fluid particles leaving a bounded domain (they are taken out of the run)."""
 
-    action: Action = "warn"
+    action: Action = Field("warn", json_schema_extra={"unit": "-"})
 
 
 class LeakageCheck(Check):
     """Fluid particles inside or behind a wall (checked at each output, with the leakage count)."""
 
-    action: Action = "warn"
+    action: Action = Field("warn", json_schema_extra={"unit": "-"})
 
 
 class EnergyCheck(Check):
@@ -232,15 +254,18 @@ class EnergyCheck(Check):
     instability. Off by default in scenes whose walls move or have a prescribed velocity (they
     do work on the fluid)."""
 
-    action: Action | None = Field(None, description="default warn, off when a wall moves")
-    growth: float = Field(0.1, gt=0, description="largest growth allowed, a fraction of the start's energy scale")
+    action: Action | None = Field(None, json_schema_extra={"unit": "-"},
+                                  description="default warn, off when a wall moves")
+    growth: float = Field(0.1, gt=0, json_schema_extra={"unit": "1"},
+                          description="largest growth allowed, a fraction of the start's energy scale")
 
 
 class ClumpingCheck(Check):
     """Two particles closer than ``fraction`` dx (tensile instability, a wall penetration)."""
 
-    action: Action = "warn"
-    fraction: float = Field(0.1, gt=0, lt=1, description="smallest pair distance allowed, in dx")
+    action: Action = Field("warn", json_schema_extra={"unit": "-"})
+    fraction: float = Field(0.1, gt=0, lt=1, json_schema_extra={"unit": "1"},
+                            description="smallest pair distance allowed, in dx")
 
 
 class HealthSettings(Strict):
@@ -256,27 +281,63 @@ class HealthSettings(Strict):
 
 
 class RunSettings(Strict):
-    t_end: float = Field(gt=0, description="simulated end time (s)")
-    max_steps: int | None = Field(None, ge=1, description="stop after this many steps")
-    progress: bool = Field(True, description="show a progress bar on stderr")
+    t_end: float = Field(gt=0, json_schema_extra={"unit": "s"}, description="simulated end time (s)")
+    max_steps: int | None = Field(None, ge=1, json_schema_extra={"unit": "1"}, description="stop after this many steps")
+    progress: bool = Field(True, json_schema_extra={"unit": "-"}, description="show a progress bar on stderr")
     neighbour_skin: float = Field(
-        0.1, gt=0, le=1, description="Verlet-list skin as a fraction of the kernel support radius"
+        0.1, gt=0, le=1, json_schema_extra={"unit": "1"},
+        description="Verlet-list skin as a fraction of the kernel support radius"
     )
     min_dt_fraction: float = Field(
-        1e-3, gt=0, lt=1, description="stop as unstable when dt falls below this fraction of the first dt"
+        1e-3, gt=0, lt=1, json_schema_extra={"unit": "1"},
+        description="stop as unstable when dt falls below this fraction of the first dt"
+    )
+    checkpoint_minutes: float | None = Field(
+        10.0, ge=0, json_schema_extra={"unit": "min"},
+        description="wall-clock minutes between checkpoints a stopped run resumes from "
+        "(sphfw run CONFIG --resume OUT); each is taken at the next re-sort step (every 20 steps), 0 takes one "
+        "there every time, null none (SIGINT and SIGTERM still write one)"
     )
     health: HealthSettings = Field(default_factory=HealthSettings,
                                    description="checks of the state after every step (exit code 3 when one fails)")
 
 
+class ProbeLine(Strict):
+    """Points evenly spaced from ``start`` to ``end``, both included."""
+
+    start: list[float] = Field(json_schema_extra={"unit": "m"}, description="first point (m)")
+    end: list[float] = Field(json_schema_extra={"unit": "m"}, description="last point (m)")
+    points: int = Field(20, ge=2, le=10_000, json_schema_extra={"unit": "1"}, description="number of points")
+
+
+class Probe(Strict):
+    """Fields sampled during the run at a point or along a line, by Shepard-normalised kernel
+    interpolation (sphfw.probes), into diagnostics.nc."""
+
+    point: list[float] | None = Field(None, json_schema_extra={"unit": "m"}, description="the probe's position (m)")
+    line: ProbeLine | None = Field(None, description="or a line of points")
+    fields: list[str] = Field(default_factory=lambda: ["p"], min_length=1, json_schema_extra={"unit": "-"},
+                              description="particle fields to sample (p, rho, v, e, ...)")
+    include_walls: bool | None = Field(
+        None, json_schema_extra={"unit": "-"},
+        description="let wall particles enter the interpolation; default: where the boundary plugin's walls take "
+        "part in the kernel sums (their values are then the wall treatment's), not for force-only walls")
+
+
 class OutputSettings(Strict):
-    every: float = Field(gt=0, description="simulated time between snapshots (s)")
-    dir: str | None = Field(None, description="output folder; default runs/<config name>")
+    every: float = Field(gt=0, json_schema_extra={"unit": "s"}, description="simulated time between snapshots (s)")
+    dir: str | None = Field(None, json_schema_extra={"unit": "-"},
+                            description="output folder; default runs/<config name>")
+    probes: dict[str, Probe] = Field(default_factory=dict, json_schema_extra={"unit": "-"},
+                                     description="probes by name, sampled every probe_every into diagnostics.nc")
+    probe_every: float | None = Field(None, gt=0, json_schema_extra={"unit": "s"},
+                                      description="simulated time between probe samples (s); default output.every")
 
 
 class TopLevel(Strict):
     scene: Scene
-    physics: dict[str, Any] = Field(default_factory=dict, description="one plugin section per family")
+    physics: dict[str, Any] = Field(default_factory=dict, json_schema_extra={"unit": "-"},
+                                    description="one plugin section per family")
     run: RunSettings
     output: OutputSettings
 
@@ -430,6 +491,17 @@ def _check_scene_shapes(scene: Scene, source: str) -> None:
             raise ConfigError(f"{source}: scene.walls.{k}.open: {bad} are not sides of a {dim}D box")
 
 
+def _check_probes(output: OutputSettings, dim: int, source: str) -> None:
+    for name, probe in output.probes.items():
+        where = f"{source}: output.probes.{name}"
+        if (probe.point is None) == (probe.line is None):
+            raise ConfigError(f"{where}: give exactly one of point and line")
+        ends = {"point": probe.point} if probe.point is not None else {"line.start": probe.line.start, "line.end": probe.line.end}  # type: ignore[union-attr]
+        for key, position in ends.items():
+            if len(position) != dim:
+                raise ConfigError(f"{where}.{key}: needs {dim} coordinates (scene.dimension = {dim})")
+
+
 def _check_polyline(tank: Tank, where: str, dim: int) -> None:
     if dim != 2:
         raise ConfigError(f"{where}.polyline: polylines are 2D walls (scene.dimension = {dim}); use inner boxes")
@@ -518,6 +590,7 @@ def resolve(data: dict[str, Any], source: str = "<config>") -> ResolvedConfig:
     except ValidationError as exc:
         raise ConfigError(format_validation_error(exc, TopLevel, (), source)) from None
     _check_scene_shapes(top.scene, source)
+    _check_probes(top.output, top.scene.dimension, source)
     unknown = [f for f in top.physics if f not in FAMILIES]
     if unknown:
         close = difflib.get_close_matches(unknown[0], list(FAMILIES), n=1, cutoff=0.5)

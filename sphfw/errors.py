@@ -18,3 +18,11 @@ class InstabilityError(SphfwError):
     """The run went numerically unstable (exit 3); the message names the check, step and particles."""
 
     exit_code = 3
+
+
+class RunInterrupted(SphfwError):
+    """SIGINT or SIGTERM stopped the run after it wrote a checkpoint (exit 128 + the signal number)."""
+
+    def __init__(self, message: str, signal_number: int) -> None:
+        super().__init__(message)
+        self.exit_code = 128 + signal_number

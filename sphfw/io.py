@@ -7,9 +7,10 @@ from __future__ import annotations
 
 import os
 import tempfile
+from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any
 
 import h5py
 import numpy as np
@@ -49,15 +50,14 @@ def write_text(path: Path, text: str) -> None:
 def write_snapshot(path: Path, fields: dict[str, np.ndarray], time: float, step: int) -> None:
     """One snapshot: a dataset per field present (x, v, rho, p, m, h, e, id, kind), in id order."""
     by_id = np.argsort(fields["id"], kind="stable")
-    with atomic_path(path) as tmp:
-        with h5py.File(tmp, "w") as fh:
-            for name in SNAPSHOT_FIELDS:
-                if name in fields:
-                    fh.create_dataset(name, data=fields[name][by_id])
-            fh.attrs["time"] = time
-            fh.attrs["step"] = step
-            fh.attrs["dimension"] = fields["x"].shape[1]
-            fh.attrs["kind_names"] = ",".join(f"{k}:{v}" for k, v in KIND_NAMES.items())
+    with atomic_path(path) as tmp, h5py.File(tmp, "w") as fh:
+        for name in SNAPSHOT_FIELDS:
+            if name in fields:
+                fh.create_dataset(name, data=fields[name][by_id])
+        fh.attrs["time"] = time
+        fh.attrs["step"] = step
+        fh.attrs["dimension"] = fields["x"].shape[1]
+        fh.attrs["kind_names"] = ",".join(f"{k}:{v}" for k, v in KIND_NAMES.items())
 
 
 def _xdmf_attribute(name: str, file: str, n: int, dim: int, scalar: bool, dtype: str) -> str:
@@ -105,8 +105,10 @@ def write_xdmf(path: Path, snapshots: list[tuple[float, str]], fields: dict[str,
     return True
 
 
-def write_diagnostics(path: Path, rows: list[dict[str, Any]], attrs: dict[str, Any]) -> None:
-    """Diagnostics over output times as a netCDF file ``xarray.open_dataset`` reads."""
+def write_diagnostics(path: Path, rows: list[dict[str, Any]], attrs: dict[str, Any],
+                      extra: xr.Dataset | None = None) -> None:
+    """Diagnostics over output times as a netCDF file ``xarray.open_dataset`` reads, with the
+    variables of ``extra`` (the probes' samples, over their own times)."""
     if not rows:
         return
     data_vars: dict[str, Any] = {}
@@ -117,6 +119,8 @@ def write_diagnostics(path: Path, rows: list[dict[str, Any]], attrs: dict[str, A
         dims = ("time",) if values.ndim == 1 else ("time", "component")
         data_vars[key] = (dims, values)
     ds = xr.Dataset(data_vars, coords={"time": [row["time"] for row in rows]}, attrs=attrs)
+    if extra is not None:
+        ds = ds.merge(extra)
     with atomic_path(path) as tmp:
         ds.to_netcdf(tmp, engine="h5netcdf")
 

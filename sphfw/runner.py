@@ -1,21 +1,32 @@
 """The run loop: time stepping, output cadence, progress, diagnostics and the run folder."""
 from __future__ import annotations
 
+import contextlib
 import logging
 import os
+import signal
 import sys
+import threading
 import time as wallclock
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Self
 
 from tqdm import tqdm
 
 from . import __version__
+from .checkpoint import (
+    CHECKPOINT_FILE,
+    RunBookkeeping,
+    can_checkpoint,
+    restore,
+    write_checkpoint,
+)
 from .config import ResolvedConfig
-from .errors import ConfigError, InstabilityError
+from .errors import ConfigError, InstabilityError, RunInterrupted
 from .io import write_diagnostics, write_snapshot, write_text, write_xdmf
 from .particles import FLUID
+from .probes import Probes
 from .simulation import Simulation
 
 log = logging.getLogger("sphfw")
@@ -28,6 +39,7 @@ class RunResult:
     time: float
     compile_seconds: float
     step_seconds: float
+    """Wall time spent stepping, over every session of a resumed run."""
     particles: int
     snapshots: int
 
@@ -75,40 +87,106 @@ def _attach_log(outdir: Path) -> logging.Handler:
 
 
 class _Output:
-    """Snapshots, the XDMF index and the diagnostics of one run folder."""
+    """Snapshots, the XDMF index and the diagnostics of one run folder, and the next output time."""
 
-    def __init__(self, outdir: Path, attrs: dict[str, Any]) -> None:
+    def __init__(self, outdir: Path, attrs: dict[str, Any], books: RunBookkeeping, probes: Probes,
+                 probe_every: float) -> None:
         self.outdir = outdir
-        self.snapshots: list[tuple[float, str]] = []
-        self.rows: list[dict[str, Any]] = []
+        self.books = books
         self.attrs = attrs
+        self.probes = probes
+        self.probe_every = probe_every
+
+    def sample_probes(self, sim: Simulation) -> None:
+        """Sample the probes if a probe time has come (at or after it: the steps do not land on them)."""
+        if self.probes.probes and sim.state.time >= self.books.next_probe * (1 - 1e-9):
+            self.books.probe_rows.append(self.probes.sample(sim))
+            self.books.next_probe += self.probe_every
 
     def snapshot(self, state: Any, row: dict[str, Any]) -> None:
-        name = f"snapshots/snap_{len(self.snapshots):05d}.h5"
+        snapshots = self.books.snapshots
+        name = f"snapshots/snap_{len(snapshots):05d}.h5"
         write_snapshot(self.outdir / name, state.fields, state.time, state.step)
-        self.snapshots.append((state.time, name))
-        self.rows.append(row)
-        write_xdmf(self.outdir / "particles.xdmf", self.snapshots, state.fields)
+        snapshots.append((state.time, name))
+        self.books.rows.append(row)
+        write_xdmf(self.outdir / "particles.xdmf", snapshots, state.fields)
         self.flush()
 
     def flush(self) -> None:
-        write_diagnostics(self.outdir / "diagnostics.nc", self.rows, self.attrs)
+        probes = self.probes.dataset(self.books.probe_rows) if self.books.probe_rows else None
+        write_diagnostics(self.outdir / "diagnostics.nc", self.books.rows, self.attrs, probes)
 
 
-def run(cfg: ResolvedConfig, outdir: Path | None = None, progress: bool | None = None) -> RunResult:
-    """Run a resolved config to its end time, writing the run folder of the public contract."""
+class _StopSignals:
+    """SIGINT and SIGTERM ask the run to stop at its next checkpoint instead of at once (a second
+    SIGINT interrupts at once). Only the main thread can take signals; elsewhere this does nothing."""
+
+    SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+    def __init__(self) -> None:
+        self.received: int | None = None
+        self.previous: dict[int, Any] = {}
+
+    def __enter__(self) -> Self:
+        if threading.current_thread() is threading.main_thread():
+            self.previous = {s: signal.signal(s, self._handle) for s in self.SIGNALS}
+        return self
+
+    def _handle(self, signum: int, frame: Any) -> None:
+        self.received = signum
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+
+    def __exit__(self, *exc: object) -> None:
+        for signum, handler in self.previous.items():
+            signal.signal(signum, handler)
+
+
+class _Checkpoints:
+    """Writes a checkpoint at the first re-sort step once ``minutes`` of wall time have passed
+    since the last one, or a signal asked the run to stop."""
+
+    def __init__(self, path: Path, minutes: float | None, config_yaml: str) -> None:
+        self.path = path
+        self.seconds = None if minutes is None else 60.0 * minutes
+        self.config_yaml = config_yaml
+        self.last = wallclock.monotonic()
+
+    def maybe_write(self, sim: Simulation, books: RunBookkeeping, stop_requested: bool) -> bool:
+        """Write one if it is due and possible; whether one was written."""
+        due = stop_requested or (self.seconds is not None and wallclock.monotonic() - self.last >= self.seconds)
+        if not (due and can_checkpoint(sim)):
+            return False
+        write_checkpoint(self.path, sim, books, self.config_yaml)
+        self.last = wallclock.monotonic()
+        log.info("checkpoint at step %d, t = %.6g s", sim.state.step, sim.state.time)
+        return True
+
+
+def run(cfg: ResolvedConfig, outdir: Path | None = None, progress: bool | None = None, resume: bool = False,
+        handle_signals: bool = False) -> RunResult:
+    """Run a resolved config to its end time, writing the run folder of the public contract.
+
+    ``resume`` continues the run in ``outdir`` from its checkpoint; ``handle_signals`` makes SIGINT
+    and SIGTERM write a checkpoint and stop (``RunInterrupted``) instead of killing the run.
+    """
     outdir = Path(outdir) if outdir is not None else default_outdir(cfg)
     t0 = wallclock.perf_counter()
     sim = Simulation.from_config(cfg)  # before touching the folder: a failure here loses nothing
+    probes = Probes.from_config(cfg, sim.state.fields)
+    books = restore(outdir / CHECKPOINT_FILE, sim, cfg.to_yaml()) if resume else None
     compile_seconds = wallclock.perf_counter() - t0
-    kept = prepare_outdir(outdir)
+    kept = None if resume else prepare_outdir(outdir)
     handler = _attach_log(outdir)
     try:
         if kept is not None:
             log.info("the earlier run in %s was kept as %s", outdir, kept)
             print(f"sphfw: the earlier run in {outdir} was kept as {kept}", file=sys.stderr)
+        if books is not None:
+            log.info("resumed from the checkpoint at step %d, t = %.6g s", sim.state.step, sim.state.time)
         write_text(outdir / "config.yaml", cfg.to_yaml())
-        return _run(sim, outdir, cfg.run.progress if progress is None else progress, compile_seconds)
+        with _StopSignals() if handle_signals else contextlib.nullcontext() as signals:
+            return _run(sim, outdir, cfg.run.progress if progress is None else progress, compile_seconds, books,
+                        probes, signals)
     except Exception:
         log.exception("run failed")
         raise
@@ -117,7 +195,8 @@ def run(cfg: ResolvedConfig, outdir: Path | None = None, progress: bool | None =
         handler.close()
 
 
-def _run(sim: Simulation, outdir: Path, show_progress: bool, compile_seconds: float) -> RunResult:
+def _run(sim: Simulation, outdir: Path, show_progress: bool, compile_seconds: float, books: RunBookkeeping | None,
+         probes: Probes, signals: _StopSignals | None) -> RunResult:
     cfg, state, ctx = sim.cfg, sim.state, sim.ctx
     log.info("sphfw %s: %d particles (%d fluid), dimension %d, h = %.4g m, c0 = %.4g m/s",
              __version__, state.n, int((state.fields["kind"] == FLUID).sum()), ctx.dimension, ctx.h, ctx.sound_speed)
@@ -125,23 +204,33 @@ def _run(sim: Simulation, outdir: Path, show_progress: bool, compile_seconds: fl
     log.info("set-up and compilation took %.2f s", compile_seconds)
     for family, params in zip(sim.evaluate.scheme.source.families_with_terms, sim.evaluate.params):
         log.info("run-time parameters of %s (%s): %s", family, type(cfg.plugins[family]).__name__, params)
-    output = _Output(outdir, {"sphfw_version": __version__, "config": cfg.to_yaml(), "compile_seconds": compile_seconds})
-    output.snapshot(state, sim.diagnostics(0.0))
+    attrs = {"sphfw_version": __version__, "config": cfg.to_yaml(), "compile_seconds": compile_seconds}
     t_end, every = cfg.run.t_end, cfg.output.every
+    output = _Output(outdir, attrs, books or RunBookkeeping([], [], every), probes, cfg.output.probe_every or every)
+    if books is None:
+        probes.warn_near_walls(sim)
+        output.sample_probes(sim)
+        output.snapshot(state, sim.diagnostics(0.0))
+    checkpoints = _Checkpoints(outdir / CHECKPOINT_FILE, cfg.run.checkpoint_minutes, cfg.to_yaml())
     max_steps = cfg.run.max_steps or sys.maxsize
-    next_output = every
-    start = wallclock.perf_counter()
-    bar = tqdm(total=t_end, unit="s", disable=not show_progress, file=sys.stderr, dynamic_ncols=True,
-               bar_format="{l_bar}{bar}| t={n:.4f}/{total:.4g} s [{elapsed}<{remaining}{postfix}]")
+    start = wallclock.perf_counter() - output.books.wall_seconds
+    bar = tqdm(total=t_end, initial=state.time, unit="s", disable=not show_progress, file=sys.stderr,
+               dynamic_ncols=True, bar_format="{l_bar}{bar}| t={n:.4f}/{total:.4g} s [{elapsed}<{remaining}{postfix}]")
     try:
         while state.time < t_end * (1 - 1e-12) and state.step < max_steps:
-            sim.advance(min(t_end, next_output))  # land on output times exactly
+            sim.advance(min(t_end, output.books.next_output))  # land on output times exactly
             if state.step % 50 == 0:
                 bar.update(state.time - bar.n)
                 bar.set_postfix_str(f"step {state.step}, {state.step / (wallclock.perf_counter() - start):.0f} steps/s", refresh=False)
-            if state.time >= next_output * (1 - 1e-9):
+            output.sample_probes(sim)
+            if state.time >= output.books.next_output * (1 - 1e-9):
                 output.snapshot(state, sim.diagnostics(wallclock.perf_counter() - start))
-                next_output += every
+                output.books.next_output += every
+            output.books.wall_seconds = wallclock.perf_counter() - start
+            stop = signals is not None and signals.received is not None
+            if checkpoints.maybe_write(sim, output.books, stop) and stop:
+                assert signals is not None and signals.received is not None
+                raise _interrupted(signals.received, sim, outdir)
         bar.update(state.time - bar.n)
     except InstabilityError:
         write_snapshot(outdir / "failure_state.h5", state.fields, state.time, state.step)
@@ -152,9 +241,18 @@ def _run(sim: Simulation, outdir: Path, show_progress: bool, compile_seconds: fl
     step_seconds = wallclock.perf_counter() - start
     if sim.health is not None:
         sim.health.summary()
-    if output.snapshots[-1][0] < state.time:
+    if output.books.snapshots[-1][0] < state.time:
         output.snapshot(state, sim.diagnostics(step_seconds))
-    result = RunResult(outdir, state.step, state.time, compile_seconds, step_seconds, state.n, len(output.snapshots))
+    result = RunResult(outdir, state.step, state.time, compile_seconds, step_seconds, state.n,
+                       len(output.books.snapshots))
     log.info("finished: %d steps to t = %.6g s in %.2f s (%.3g particle-steps/s), %d snapshots",
              result.steps, result.time, step_seconds, result.particle_steps_per_second, result.snapshots)
     return result
+
+
+def _interrupted(signum: int, sim: Simulation, outdir: Path) -> RunInterrupted:
+    name = signal.Signals(signum).name
+    log.info("stopped by %s after the checkpoint at step %d", name, sim.state.step)
+    return RunInterrupted(f"stopped by {name} at step {sim.state.step}, t = {sim.state.time:.6g} s, after writing "
+                          f"{outdir / CHECKPOINT_FILE}; continue with: sphfw run {sim.cfg.source} --resume {outdir}",
+                          signum)

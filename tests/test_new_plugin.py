@@ -1,0 +1,110 @@
+"""``sphfw new-plugin --family kernel NAME`` writes a package that installs, passes its own tests and
+runs from YAML; bad names and existing folders exit 2; plugins/sphfw_example_kernel is its output."""
+from __future__ import annotations
+
+import subprocess
+import sys
+import tomllib
+from pathlib import Path
+
+import pytest
+import yaml
+from click.testing import CliRunner
+from test_third_party import PACKAGE, install, sphfw, with_site
+
+from sphfw.cli import main
+from sphfw.scaffold import SCAFFOLD_FAMILIES, render
+
+NAME = "my_kernel"
+IGNORED = {"__pycache__", ".pytest_cache"}
+"""Folders a test run or an import may leave in a package; not the scaffold's output."""
+
+
+def files_in(folder: Path) -> dict[str, str]:
+    """Every file under ``folder`` (path relative to it -> text), caches left out."""
+    return {p.relative_to(folder).as_posix(): p.read_text(encoding="utf-8") for p in sorted(folder.rglob("*"))
+            if p.is_file() and not IGNORED & set(p.relative_to(folder).parts)}
+
+
+def package_tests(package: Path, site: Path) -> subprocess.CompletedProcess[str]:
+    """Run a plugin package's own tests against its installed copy in ``site``, with the package's
+    pytest configuration (-c), not the repository's (which adds -n auto), in one process."""
+    return subprocess.run(
+        [sys.executable, "-m", "pytest", "-c", str(package / "pyproject.toml"), "--rootdir", str(package),
+         "-p", "no:cacheprovider", "-p", "no:xdist", "-q", str(package / "tests")],
+        cwd=package, capture_output=True, text=True, env=with_site(site), check=False,
+    )
+
+
+@pytest.fixture(scope="module")
+def generated(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path, subprocess.CompletedProcess[str]]:
+    """(package folder, folder it is installed in, the command's result): written once per module."""
+    parent = tmp_path_factory.mktemp("new_plugin")
+    proc = subprocess.run([sys.executable, "-m", "sphfw", "new-plugin", "--family", "kernel", NAME], cwd=parent,
+                          capture_output=True, text=True, check=False)
+    assert proc.returncode == 0, proc.stderr
+    return parent / NAME, install(parent / NAME, tmp_path_factory.mktemp("site")), proc
+
+
+def test_writes_the_package_with_its_entry_point(generated: tuple[Path, Path, subprocess.CompletedProcess[str]]) -> None:
+    package, _, proc = generated
+    written = files_in(package)
+    assert written == render("kernel", NAME)
+    assert sorted(written) == sorted(["pyproject.toml", "README.md", f"src/{NAME}/__init__.py", f"src/{NAME}/kernel.py",
+                                      f"tests/test_{NAME}.py", f"{NAME}.yaml"])
+    assert proc.stdout.split() == [str(Path(NAME) / path) for path in render("kernel", NAME)]
+    project = tomllib.loads(written["pyproject.toml"])
+    assert project["project"]["entry-points"]["sphfw.kernel"] == {NAME: f"{NAME}.kernel:MyKernel"}
+    assert project["tool"]["hatch"]["build"]["targets"]["wheel"]["packages"] == [f"src/{NAME}"]
+
+
+def test_package_passes_its_own_tests(generated: tuple[Path, Path, subprocess.CompletedProcess[str]]) -> None:
+    package, site, _ = generated
+    proc = package_tests(package, site)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "2 passed" in proc.stdout, proc.stdout
+
+
+def test_example_config_runs_with_the_new_kernel(generated: tuple[Path, Path, subprocess.CompletedProcess[str]],
+                                                 tmp_path: Path) -> None:
+    package, site, _ = generated
+    out = tmp_path / "out"
+    proc = sphfw(site, "run", str(package / f"{NAME}.yaml"), "-o", str(out), "--set", "run.max_steps=30", "--no-progress")
+    assert proc.returncode == 0, proc.stderr
+    assert "30 steps" in proc.stderr
+    resolved = yaml.safe_load((out / "config.yaml").read_text())
+    assert resolved["physics"]["kernel"] == {"name": NAME, "h_factor": 1.15}
+
+
+def test_an_existing_folder_is_refused(generated: tuple[Path, Path, subprocess.CompletedProcess[str]]) -> None:
+    package, _, _ = generated
+    before = files_in(package)
+    result = CliRunner().invoke(main, ["new-plugin", "--family", "kernel", NAME, "-o", str(package.parent)])
+    assert result.exit_code == 2, result.output
+    assert result.stderr.startswith("sphfw: error:") and "exists already" in result.stderr, result.stderr
+    assert files_in(package) == before
+
+
+@pytest.mark.parametrize(("name", "message"), [
+    ("My-Kernel", "lower-case Python identifier"),
+    ("2d_kernel", "lower-case Python identifier"),
+    ("lambda", "lower-case Python identifier"),
+    ("cubic_spline", "installed already, from sphfw"),  # registered by sphfw's own distribution
+    ("json", "already importable"),  # a standard-library module
+])
+def test_a_bad_name_is_refused(name: str, message: str, tmp_path: Path) -> None:
+    result = CliRunner().invoke(main, ["new-plugin", "--family", "kernel", name, "-o", str(tmp_path)])
+    assert result.exit_code == 2, result.output
+    assert result.stderr.startswith("sphfw: error:") and message in result.stderr, result.stderr
+    assert not any(tmp_path.iterdir())
+
+
+def test_a_family_without_a_template_is_a_usage_error(tmp_path: Path) -> None:
+    assert "eos" not in SCAFFOLD_FAMILIES  # the day it has one, pick another family here
+    result = CliRunner().invoke(main, ["new-plugin", "--family", "eos", NAME, "-o", str(tmp_path)])
+    assert result.exit_code == 2 and "'eos' is not" in result.stderr
+
+
+def test_the_example_package_is_the_scaffold_output_for_its_name() -> None:
+    # regenerate with `rm -rf plugins/sphfw_example_kernel && sphfw new-plugin --family kernel sphfw_example_kernel -o plugins`
+    assert files_in(PACKAGE) == render("kernel", PACKAGE.name)
