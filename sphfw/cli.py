@@ -64,6 +64,10 @@ def main() -> None:
 overrides_option = click.option(
     "--set", "overrides", multiple=True, metavar="KEY=VALUE", help="override a config value, e.g. --set physics.eos.c0=40"
 )
+allow_import_option = click.option(
+    "--allow-import", is_flag=True,
+    help="let the config name plugins by import path (module:Class), importing that code; only for configs you trust"
+)
 
 
 @main.command()
@@ -73,9 +77,12 @@ overrides_option = click.option(
 @click.option("--progress/--no-progress", default=None, help="show the progress bar (default: run.progress)")
 @click.option("--resume", type=click.Path(file_okay=False, path_type=Path), metavar="OUTDIR",
               help="continue the stopped run in OUTDIR from its checkpoint, bit for bit as if it had not stopped")
+@click.option("--overwrite", is_flag=True,
+              help="replace an earlier run in the output folder (default: it is kept, renamed OUTDIR.previous-N)")
+@allow_import_option
 @_reported
 def run(config: Path, outdir: Path | None, overrides: tuple[str, ...], progress: bool | None,
-        resume: Path | None) -> None:
+        resume: Path | None, overwrite: bool, allow_import: bool) -> None:
     """Run the scene described by CONFIG.
 
     SIGINT (Ctrl-C) or SIGTERM writes a checkpoint within 20 steps and stops; a second Ctrl-C
@@ -86,8 +93,11 @@ def run(config: Path, outdir: Path | None, overrides: tuple[str, ...], progress:
 
     if resume is not None and outdir is not None and outdir != resume:
         raise click.UsageError("--resume OUTDIR continues the run in OUTDIR; leave out -o or give the same folder")
-    cfg = load_config(config, list(overrides))
-    result = run_config(cfg, resume or outdir, progress, resume=resume is not None, handle_signals=True)
+    if resume is not None and overwrite:
+        raise click.UsageError("--resume continues the run in OUTDIR; --overwrite would delete it")
+    cfg = load_config(config, list(overrides), allow_import)
+    result = run_config(cfg, resume or outdir, progress, resume=resume is not None, handle_signals=True,
+                        overwrite=overwrite)
     click.echo(
         f"sphfw: {result.steps} steps to t = {result.time:.4g} s, {result.particles} particles, "
         f"{result.particle_steps_per_second / 1e6:.2f} M particle-steps/s "
@@ -129,12 +139,13 @@ def study(study: Path, outdir: Path | None, workers: int | None, scheduler: str 
 @main.command()
 @click.argument("config", type=click.Path(dir_okay=False, path_type=Path))
 @overrides_option
+@allow_import_option
 @_reported
-def validate(config: Path, overrides: tuple[str, ...]) -> None:
+def validate(config: Path, overrides: tuple[str, ...], allow_import: bool) -> None:
     """Check CONFIG and print it resolved, every default filled in."""
     from .config import load_config
 
-    cfg = load_config(config, list(overrides))
+    cfg = load_config(config, list(overrides), allow_import)
     text = cfg.to_yaml()
     click.echo(text, nl=not text.endswith("\n"))
     click.echo(f"sphfw: {config} is valid", err=True)

@@ -9,10 +9,11 @@ from __future__ import annotations
 
 import copy
 import difflib
+import re
 import types
 import typing
 from dataclasses import dataclass
-from pathlib import Path
+from pathlib import Path, PurePath
 from typing import Any, Literal
 
 import numpy as np
@@ -333,6 +334,23 @@ class OutputSettings(Strict):
     probe_every: float | None = Field(None, gt=0, json_schema_extra={"unit": "s"},
                                       description="simulated time between probe samples (s); default output.every")
 
+    @field_validator("dir")
+    @classmethod
+    def _relative_dir(cls, value: str | None) -> str | None:
+        """A config names its output folder below the working directory only: a config from
+        elsewhere must not write over /etc or ../../ (the command line's -o may go anywhere)."""
+        if value is not None and (PurePath(value).is_absolute() or ".." in PurePath(value).parts or not value.strip()):
+            raise ValueError("must be a relative path without '..' (use -o on the command line for any other folder)")
+        return value
+
+    @field_validator("probes")
+    @classmethod
+    def _probe_names(cls, value: dict[str, Probe]) -> dict[str, Probe]:
+        bad = [name for name in value if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]{0,63}", name)]
+        if bad:
+            raise ValueError(f"probe names {bad} must be identifiers (letters, digits, _): they name variables")
+        return value
+
 
 class TopLevel(Strict):
     scene: Scene
@@ -400,23 +418,60 @@ def format_validation_error(exc: ValidationError, model: type[BaseModel], prefix
     return "\n".join(lines)
 
 
+MAX_CONFIG_BYTES = 1 << 20
+"""A config file larger than this (1 MiB; the shipped ones are under 2 kB) is refused unread."""
+MAX_CONFIG_NODES = 100_000
+"""Values a config may hold once its aliases are expanded: a "billion laughs" file of nested
+aliases is a few hundred bytes that every later walk over it would expand to 10^9 values."""
+MAX_CONFIG_DEPTH = 32
+"""Nesting depth of mappings and lists (the deepest shipped config has 6)."""
+
+
+def _check_size(node: Any, where: str) -> None:
+    """Refuse a loaded YAML value nested deeper than MAX_CONFIG_DEPTH or with more than
+    MAX_CONFIG_NODES values, counting each use of an alias (stops as soon as a limit is passed)."""
+    count = 0
+    stack: list[tuple[Any, int]] = [(node, 1)]
+    while stack:
+        value, depth = stack.pop()
+        count += 1
+        if count > MAX_CONFIG_NODES:
+            raise ConfigError(f"{where}: more than {MAX_CONFIG_NODES} values (with aliases expanded); refused")
+        if depth > MAX_CONFIG_DEPTH:
+            raise ConfigError(f"{where}: nested deeper than {MAX_CONFIG_DEPTH} levels; refused")
+        children = value.values() if isinstance(value, dict) else value if isinstance(value, list) else ()
+        stack.extend((child, depth + 1) for child in children)
+
+
+def safe_yaml(text: str, where: str) -> Any:
+    """Parse YAML with the safe loader (plain data only, never objects), within the size limits;
+    errors name ``where`` and the line."""
+    try:
+        data = yaml.safe_load(text)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        at = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "unknown position"
+        raise ConfigError(f"{where}: malformed YAML at {at}: {exc.problem or exc}") from None
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{where}: malformed YAML: {exc}") from None
+    except RecursionError:  # the parser recurses once per nesting level
+        raise ConfigError(f"{where}: nested deeper than {MAX_CONFIG_DEPTH} levels; refused") from None
+    _check_size(data, where)
+    return data
+
+
 def read_yaml(path: str | Path) -> dict[str, Any]:
     """Read a YAML mapping with the safe loader; errors name the file and the line."""
     path = Path(path)
     try:
+        if path.stat().st_size > MAX_CONFIG_BYTES:
+            raise ConfigError(f"{path}: larger than {MAX_CONFIG_BYTES >> 20} MiB; not a config")
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise ConfigError(f"{path}: no such config file") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise ConfigError(f"{path}: cannot read config: {exc}") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "unknown position"
-        raise ConfigError(f"{path}: malformed YAML at {where}: {exc.problem or exc}") from None
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"{path}: malformed YAML: {exc}") from None
+    data = safe_yaml(text, str(path))
     if not isinstance(data, dict):
         raise ConfigError(f"{path}: a config must be a YAML mapping with keys scene, physics, run, output")
     return data
@@ -430,9 +485,9 @@ def apply_overrides(data: dict[str, Any], overrides: list[str]) -> dict[str, Any
         if not sep or not key.strip():
             raise ConfigError(f"--set {item!r}: expected dotted.key=value")
         try:
-            value = yaml.safe_load(raw)
-        except yaml.YAMLError:
-            raise ConfigError(f"--set {item!r}: the value is not valid YAML") from None
+            value = safe_yaml(raw, f"--set {item!r}")
+        except ConfigError:
+            raise ConfigError(f"--set {item!r}: the value is not valid YAML or too large") from None
         parts = key.strip().split(".")
         node: Any = data
         for depth, part in enumerate(parts[:-1]):
@@ -556,12 +611,14 @@ def _check_wall_motion(tank: Tank, where: str, dim: int) -> None:
         raise ConfigError(f"{where}.motion.stop: must come after start ({motion.start} s)")
 
 
-def _resolve_plugin(registry: Registry, family: str, section: Any, source: str) -> tuple[Plugin, dict[str, Any]]:
-    return plugin_from_section(registry, family, section, source, ("physics", family), DEFAULT_PLUGINS[family])
+def _resolve_plugin(registry: Registry, family: str, section: Any, source: str,
+                    allow_import: bool = False) -> tuple[Plugin, dict[str, Any]]:
+    return plugin_from_section(registry, family, section, source, ("physics", family), DEFAULT_PLUGINS[family],
+                               allow_import)
 
 
 def plugin_from_section(registry: Registry, family: str, section: Any, source: str, key: tuple[str | int, ...],
-                        default: str | None = None) -> tuple[Plugin, dict[str, Any]]:
+                        default: str | None = None, allow_import: bool = False) -> tuple[Plugin, dict[str, Any]]:
     """A plugin from its config section (a name, or a mapping of ``name`` and parameters), with
     key-path errors; ``default`` names the plugin of an omitted section or name."""
     path = ".".join(str(k) for k in key)
@@ -575,7 +632,7 @@ def plugin_from_section(registry: Registry, family: str, section: Any, source: s
     name = section.pop("name", default)
     if name is None:
         raise ConfigError(f"{source}: {path}.name: required")
-    info = registry.get(family, str(name), key_path=f"{source}: {path}.name")
+    info = registry.get(family, str(name), key_path=f"{source}: {path}.name", allow_import=allow_import)
     try:
         params = info.cls.Parameters.model_validate(section)
     except ValidationError as exc:
@@ -583,8 +640,9 @@ def plugin_from_section(registry: Registry, family: str, section: Any, source: s
     return info.cls(params), {"name": info.name, **params.model_dump(mode="json")}
 
 
-def resolve(data: dict[str, Any], source: str = "<config>") -> ResolvedConfig:
-    """Validate a raw config mapping and fill in every default."""
+def resolve(data: dict[str, Any], source: str = "<config>", allow_import: bool = False) -> ResolvedConfig:
+    """Validate a raw config mapping and fill in every default; ``allow_import`` lets plugin names
+    be import paths (``module:Class``), which are otherwise refused unimported."""
     try:
         top = TopLevel.model_validate(data)
     except ValidationError as exc:
@@ -600,7 +658,8 @@ def resolve(data: dict[str, Any], source: str = "<config>") -> ResolvedConfig:
     plugins: dict[str, Plugin] = {}
     physics: dict[str, Any] = {}
     for family in FAMILIES:
-        plugins[family], physics[family] = _resolve_plugin(registry, family, top.physics.get(family), source)
+        plugins[family], physics[family] = _resolve_plugin(registry, family, top.physics.get(family), source,
+                                                           allow_import)
     for plugin in plugins.values():
         try:
             plugin.check_plugins(plugins)
@@ -619,10 +678,10 @@ def resolve(data: dict[str, Any], source: str = "<config>") -> ResolvedConfig:
     return cfg
 
 
-def load_config(path: str | Path, overrides: list[str] | None = None) -> ResolvedConfig:
+def load_config(path: str | Path, overrides: list[str] | None = None, allow_import: bool = False) -> ResolvedConfig:
     """Read, override and validate a config file (the Python face of ``sphfw validate``)."""
     data = apply_overrides(read_yaml(path), list(overrides or []))
-    return resolve(data, source=str(path))
+    return resolve(data, source=str(path), allow_import=allow_import)
 
 
 def json_schema() -> dict[str, Any]:

@@ -26,3 +26,8 @@ class RunInterrupted(SphfwError):
     def __init__(self, message: str, signal_number: int) -> None:
         super().__init__(message)
         self.exit_code = 128 + signal_number
+
+
+class OutputError(SphfwError):
+    """The run could not write its output (disk full, folder made read-only, ...): exit 1, with
+    every file written before intact (each is written to a temporary name and renamed)."""

@@ -63,14 +63,22 @@ class Registry:
     def names(self, family: str) -> list[str]:
         return sorted(self.plugins.get(family, {}))
 
-    def get(self, family: str, name: str, key_path: str = "") -> PluginInfo:
-        """Look a plugin up; an unknown name is a ConfigError listing what is installed."""
+    def get(self, family: str, name: str, key_path: str = "", allow_import: bool = False) -> PluginInfo:
+        """Look a plugin up among the installed entry points; an unknown name is a ConfigError
+        listing what is installed. An import path (``module:Class``) is refused without being
+        imported, unless ``allow_import`` (the command line's ``--allow-import``)."""
         if family not in ALL_FAMILIES:
             raise ConfigError(f"unknown plugin family {family!r}; families: {', '.join(ALL_FAMILIES)}")
         found = self.plugins.get(family, {})
         if name in found:
             return found[name]
         where = f"{key_path}: " if key_path else ""
+        if ":" in name:
+            if not allow_import:
+                raise ConfigError(f"{where}{name!r} is an import path; a config names installed plugins only (entry "
+                                  f"points), so nothing it names is imported. Pass --allow-import to load a plugin "
+                                  f"by import path from a config you trust")
+            return _imported(family, name, where)
         installed = ", ".join(sorted(found)) or "none"
         message = f"{where}unknown {family} plugin {name!r}; installed: {installed}."
         close = difflib.get_close_matches(str(name), list(found), n=1, cutoff=0.5)
@@ -80,6 +88,17 @@ class Registry:
             if b_family == family and b_name == name:
                 message += f" ({name!r} from {b_package} is installed but failed to load: {b_error})"
         raise ConfigError(message)
+
+
+def _imported(family: str, path: str, where: str) -> PluginInfo:
+    """The plugin class at ``module:attribute`` (``--allow-import`` only), checked like an entry point's."""
+    try:
+        cls = EntryPoint(path, path, f"sphfw.{family}").load()
+    except Exception as exc:  # noqa: BLE001 - whatever the module raises is the user's to see
+        raise ConfigError(f"{where}cannot import {path!r}: {type(exc).__name__}: {exc}") from None
+    if not (isinstance(cls, type) and issubclass(cls, Plugin) and cls.family == family):
+        raise ConfigError(f"{where}{path!r} is not a sphfw {family} plugin class")
+    return PluginInfo(path, family, "<imported by --allow-import>", path, cls)
 
 
 def _distribution_name(ep: EntryPoint) -> str:

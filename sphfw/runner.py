@@ -2,13 +2,18 @@
 from __future__ import annotations
 
 import contextlib
+import json
 import logging
 import os
+import platform
+import shutil
 import signal
 import sys
 import threading
 import time as wallclock
+from collections.abc import Iterator
 from dataclasses import dataclass
+from importlib import metadata
 from pathlib import Path
 from typing import Any, Self
 
@@ -23,10 +28,17 @@ from .checkpoint import (
     write_checkpoint,
 )
 from .config import ResolvedConfig
-from .errors import ConfigError, InstabilityError, RunInterrupted
-from .io import write_diagnostics, write_snapshot, write_text, write_xdmf
+from .errors import ConfigError, InstabilityError, OutputError, RunInterrupted
+from .io import (
+    remove_stale_temporaries,
+    write_diagnostics,
+    write_snapshot,
+    write_text,
+    write_xdmf,
+)
 from .particles import FLUID
 from .probes import Probes
+from .registry import get_registry
 from .simulation import Simulation
 
 log = logging.getLogger("sphfw")
@@ -48,6 +60,25 @@ class RunResult:
         return self.particles * self.steps / self.step_seconds if self.step_seconds > 0 else 0.0
 
 
+CORE_DISTRIBUTIONS = ("numpy", "numba", "llvmlite", "pydantic", "h5py", "h5netcdf", "xarray", "scipy", "PyYAML",
+                      "click", "tqdm")
+
+
+def package_versions(cfg: ResolvedConfig) -> dict[str, str]:
+    """Python's version and that of sphfw, the libraries it computes and writes with, and the
+    distribution of every plugin the config chose: what a run's results depend on."""
+    versions = {"python": platform.python_version(), "sphfw": __version__}
+    registry = get_registry()
+    chosen = {info.package for family, plugin in cfg.plugins.items()
+              for info in registry.plugins.get(family, {}).values() if info.cls is type(plugin)}
+    for dist in [*CORE_DISTRIBUTIONS, *sorted(chosen - {"sphfw"})]:
+        try:
+            versions[dist] = metadata.version(dist)
+        except metadata.PackageNotFoundError:
+            versions[dist] = "not installed"
+    return versions
+
+
 def default_outdir(cfg: ResolvedConfig) -> Path:
     return Path(cfg.output.dir) if cfg.output.dir else Path("runs") / Path(cfg.source).stem
 
@@ -56,17 +87,22 @@ RUN_MARKERS = ("config.yaml", "diagnostics.nc")
 """Files that show a folder holds an earlier sphfw run."""
 
 
-def prepare_outdir(outdir: Path) -> Path | None:
-    """Create ``outdir``; an earlier run there is moved aside, never overwritten.
+def prepare_outdir(outdir: Path, overwrite: bool = False) -> Path | None:
+    """Create ``outdir``; an earlier run there is moved aside, never overwritten, unless
+    ``overwrite`` (then it is deleted). Returns where the earlier run went.
 
-    A non-empty folder that is not a sphfw run is refused, never moved: ``-o ~`` must not
-    touch a home directory.
+    A non-empty folder that is not a sphfw run is refused, never moved nor deleted: ``-o ~``
+    must not touch a home directory.
     """
     kept = None
     try:
         if outdir.exists() and any(outdir.iterdir()):
             if not any((outdir / marker).exists() for marker in RUN_MARKERS):
                 raise ConfigError(f"output folder {outdir} is not empty and holds no sphfw run; choose another -o")
+            if overwrite:
+                shutil.rmtree(outdir)
+                (outdir / "snapshots").mkdir(parents=True)
+                return None
             k = 1
             while (outdir.parent / f"{outdir.name}.previous-{k}").exists():
                 k += 1
@@ -78,12 +114,32 @@ def prepare_outdir(outdir: Path) -> Path | None:
     return kept
 
 
+class _RunLogHandler(logging.FileHandler):
+    """The run's ``run.log``. A failed write (the disk is full) is dropped instead of printing
+    logging's traceback: the run reports the failure of its output files itself."""
+
+    def handleError(self, record: logging.LogRecord) -> None:
+        pass
+
+
 def _attach_log(outdir: Path) -> logging.Handler:
-    handler = logging.FileHandler(outdir / "run.log", encoding="utf-8")
+    handler = _RunLogHandler(outdir / "run.log", encoding="utf-8")
     handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(message)s"))
     log.addHandler(handler)
     log.setLevel(logging.INFO)
     return handler
+
+
+@contextlib.contextmanager
+def _writing(path: Path, books: RunBookkeeping | None = None) -> Iterator[None]:
+    """Turn a failed write into an OutputError naming the file, the reason and what is kept."""
+    try:
+        yield
+    except OSError as exc:
+        kept = ""
+        if books is not None and books.snapshots:
+            kept = f"; the {len(books.snapshots)} snapshots written before (to t = {books.snapshots[-1][0]:.6g} s) are intact"
+        raise OutputError(f"cannot write {path}: {exc.strerror or exc}{kept}") from None
 
 
 class _Output:
@@ -106,15 +162,18 @@ class _Output:
     def snapshot(self, state: Any, row: dict[str, Any]) -> None:
         snapshots = self.books.snapshots
         name = f"snapshots/snap_{len(snapshots):05d}.h5"
-        write_snapshot(self.outdir / name, state.fields, state.time, state.step)
+        with _writing(self.outdir / name, self.books):
+            write_snapshot(self.outdir / name, state.fields, state.time, state.step)
         snapshots.append((state.time, name))
         self.books.rows.append(row)
-        write_xdmf(self.outdir / "particles.xdmf", snapshots, state.fields)
+        with _writing(self.outdir / "particles.xdmf", self.books):
+            write_xdmf(self.outdir / "particles.xdmf", snapshots, state.fields)
         self.flush()
 
     def flush(self) -> None:
         probes = self.probes.dataset(self.books.probe_rows) if self.books.probe_rows else None
-        write_diagnostics(self.outdir / "diagnostics.nc", self.books.rows, self.attrs, probes)
+        with _writing(self.outdir / "diagnostics.nc", self.books):
+            write_diagnostics(self.outdir / "diagnostics.nc", self.books.rows, self.attrs, probes)
 
 
 class _StopSignals:
@@ -156,18 +215,20 @@ class _Checkpoints:
         due = stop_requested or (self.seconds is not None and wallclock.monotonic() - self.last >= self.seconds)
         if not (due and can_checkpoint(sim)):
             return False
-        write_checkpoint(self.path, sim, books, self.config_yaml)
+        with _writing(self.path, books):
+            write_checkpoint(self.path, sim, books, self.config_yaml)
         self.last = wallclock.monotonic()
         log.info("checkpoint at step %d, t = %.6g s", sim.state.step, sim.state.time)
         return True
 
 
 def run(cfg: ResolvedConfig, outdir: Path | None = None, progress: bool | None = None, resume: bool = False,
-        handle_signals: bool = False) -> RunResult:
+        handle_signals: bool = False, overwrite: bool = False) -> RunResult:
     """Run a resolved config to its end time, writing the run folder of the public contract.
 
     ``resume`` continues the run in ``outdir`` from its checkpoint; ``handle_signals`` makes SIGINT
-    and SIGTERM write a checkpoint and stop (``RunInterrupted``) instead of killing the run.
+    and SIGTERM write a checkpoint and stop (``RunInterrupted``) instead of killing the run;
+    ``overwrite`` deletes an earlier run in ``outdir`` instead of keeping it aside.
     """
     outdir = Path(outdir) if outdir is not None else default_outdir(cfg)
     t0 = wallclock.perf_counter()
@@ -175,7 +236,7 @@ def run(cfg: ResolvedConfig, outdir: Path | None = None, progress: bool | None =
     probes = Probes.from_config(cfg, sim.state.fields)
     books = restore(outdir / CHECKPOINT_FILE, sim, cfg.to_yaml()) if resume else None
     compile_seconds = wallclock.perf_counter() - t0
-    kept = None if resume else prepare_outdir(outdir)
+    kept = None if resume else prepare_outdir(outdir, overwrite)
     handler = _attach_log(outdir)
     try:
         if kept is not None:
@@ -183,7 +244,10 @@ def run(cfg: ResolvedConfig, outdir: Path | None = None, progress: bool | None =
             print(f"sphfw: the earlier run in {outdir} was kept as {kept}", file=sys.stderr)
         if books is not None:
             log.info("resumed from the checkpoint at step %d, t = %.6g s", sim.state.step, sim.state.time)
-        write_text(outdir / "config.yaml", cfg.to_yaml())
+            for path in remove_stale_temporaries(outdir):
+                log.info("removed %s, left by a write the stopped run did not finish", path)
+        with _writing(outdir / "config.yaml"):
+            write_text(outdir / "config.yaml", cfg.to_yaml())
         with _StopSignals() if handle_signals else contextlib.nullcontext() as signals:
             return _run(sim, outdir, cfg.run.progress if progress is None else progress, compile_seconds, books,
                         probes, signals)
@@ -204,7 +268,10 @@ def _run(sim: Simulation, outdir: Path, show_progress: bool, compile_seconds: fl
     log.info("set-up and compilation took %.2f s", compile_seconds)
     for family, params in zip(sim.evaluate.scheme.source.families_with_terms, sim.evaluate.params):
         log.info("run-time parameters of %s (%s): %s", family, type(cfg.plugins[family]).__name__, params)
-    attrs = {"sphfw_version": __version__, "config": cfg.to_yaml(), "compile_seconds": compile_seconds}
+    versions = package_versions(cfg)
+    log.info("versions: %s", ", ".join(f"{k} {v}" for k, v in versions.items()))
+    attrs = {"sphfw_version": __version__, "versions": json.dumps(versions), "config": cfg.to_yaml(),
+             "compile_seconds": compile_seconds}
     t_end, every = cfg.run.t_end, cfg.output.every
     output = _Output(outdir, attrs, books or RunBookkeeping([], [], every), probes, cfg.output.probe_every or every)
     if books is None:
@@ -233,11 +300,15 @@ def _run(sim: Simulation, outdir: Path, show_progress: bool, compile_seconds: fl
                 raise _interrupted(signals.received, sim, outdir)
         bar.update(state.time - bar.n)
     except InstabilityError:
-        write_snapshot(outdir / "failure_state.h5", state.fields, state.time, state.step)
+        with _writing(outdir / "failure_state.h5", output.books):
+            write_snapshot(outdir / "failure_state.h5", state.fields, state.time, state.step)
         raise
     finally:
         bar.close()
-        output.flush()
+        # diagnostics so far are kept whatever stopped the run; if their write fails too, the
+        # first error is the one to report
+        with contextlib.suppress(OutputError) if sys.exc_info()[0] is not None else contextlib.nullcontext():
+            output.flush()
     step_seconds = wallclock.perf_counter() - start
     if sim.health is not None:
         sim.health.summary()

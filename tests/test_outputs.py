@@ -104,3 +104,8 @@ def test_api_open_run(write_config, tmp_path) -> None:  # type: ignore[no-untype
     snap = run.snapshot(-1)
     assert snap["x"].shape == (result.particles, 2)
     assert np.allclose(run.times, [0.0, 0.005, 0.01])
+    every = run.snapshots  # all snapshots as one lazy dataset over time
+    assert every["x"].shape == (3, result.particles, 2) and np.allclose(every["time"], run.times)
+    for k in range(3):
+        assert np.array_equal(every["p"].isel(time=k).values, run.snapshot(k)["p"].values)
+    assert np.array_equal(every["v"][:, 7, 1].values, [run.snapshot(k)["v"].values[7, 1] for k in range(3)])

@@ -13,6 +13,7 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from xml.etree import ElementTree
 
 import h5py
 import numpy as np
@@ -79,15 +80,41 @@ def unstopped(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return outdir
 
 
-def test_sigkill_after_a_checkpoint_resumes_bit_for_bit(unstopped: Path, tmp_path: Path) -> None:
+def assert_output_readable(outdir: Path) -> None:
+    """Every finished file of a run folder opens and reads in full."""
+    for path in sorted((outdir / "snapshots").glob("*.h5")):
+        with h5py.File(path) as fh:
+            for name in fh:
+                fh[name][()]
+    ElementTree.parse(outdir / "particles.xdmf")
+    with xr.open_dataset(outdir / "diagnostics.nc") as ds:
+        ds.load()
+
+
+def test_ten_sigkills_at_random_moments_lose_nothing_and_the_run_ends_as_if_never_stopped(
+        unstopped: Path, tmp_path: Path) -> None:
+    """Issue 12, acceptance 3: each time, the run (fresh, then resumed) is killed at a random
+    moment after it has passed its last resume point by one checkpoint: while stepping, writing a
+    snapshot, the diagnostics or a checkpoint. After every kill all finished files read back."""
     outdir = tmp_path / "killed"
-    killed = stop_after_checkpoint(outdir, signal.SIGKILL)
-    assert killed.returncode == -signal.SIGKILL, "the run ended before it could be killed"
-    with h5py.File(outdir / "checkpoint.h5") as fh:
-        assert 300 <= fh.attrs["step"] < 2000
-    resumed = subprocess.run(command(outdir, resume=True), capture_output=True, text=True, check=False)
-    assert resumed.returncode == 0, resumed.stderr
-    assert "resumed from the checkpoint" in (outdir / "run.log").read_text()
+    rng = np.random.default_rng(12)
+    resumed_from = -1
+    for kill in range(10):
+        proc = subprocess.Popen(command(outdir, resume=kill > 0), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        deadline = time.monotonic() + 120
+        while max(checkpoint_steps(outdir), default=-1) <= resumed_from and proc.poll() is None:
+            assert time.monotonic() < deadline, "no checkpoint within 2 minutes"
+            time.sleep(0.005)
+        time.sleep(rng.uniform(0.0, 0.05))
+        proc.kill()
+        proc.communicate(timeout=60)
+        assert proc.returncode == -signal.SIGKILL, f"kill {kill + 1}: the run ended before it was killed"
+        assert_output_readable(outdir)
+        with h5py.File(outdir / "checkpoint.h5") as fh:
+            resumed_from = int(fh.attrs["step"])
+    finished = subprocess.run(command(outdir, resume=True), capture_output=True, text=True, check=False)
+    assert finished.returncode == 0, finished.stderr
+    assert not list(outdir.rglob(".*.tmp")), "the killed writes' temporary files were not cleared"
     assert_same_run(outdir, unstopped)
 
 

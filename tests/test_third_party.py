@@ -4,12 +4,14 @@ sphfw_example_kernel`` (tests/test_new_plugin.py holds the two equal and runs th
 tests)."""
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+import xarray as xr
 import yaml
 from conftest import small_tank
 
@@ -59,6 +61,8 @@ def test_third_party_kernel_runs_from_yaml(plugin_path: Path, tmp_path: Path) ->
     proc = sphfw(plugin_path, "run", str(path), "-o", str(tmp_path / "out"))
     assert proc.returncode == 0, proc.stderr
     assert KERNEL in (tmp_path / "out" / "config.yaml").read_text()
+    with xr.open_dataset(tmp_path / "out" / "diagnostics.nc") as ds:  # the plugin's distribution is recorded
+        assert json.loads(ds.attrs["versions"])["sphfw-example-kernel"] == "0.1.0"
     schema = sphfw(plugin_path, "schema")
     assert f'"const": "{KERNEL}"' in schema.stdout
 
