@@ -116,9 +116,10 @@ def build_particles(cfg: ResolvedConfig, ctx: SceneContext) -> dict[str, np.ndar
         if name not in fields:
             fields[name] = np.full((len(fields["x"]), *shape), OPTIONAL_FIELD_START.get(name, 0.0))
     g = float(np.linalg.norm(ctx.gravity))
-    if scene.hydrostatic_start and g > 0:
-        fields["rho"][:] = hydrostatic_density(cfg, ctx, fields["x"])
-    _set_block_states(cfg, ctx, fields, [len(points) for points in blocks])
+    with np.errstate(all="ignore"):  # values the config makes non-finite are reported below, by key
+        if scene.hydrostatic_start and g > 0:
+            fields["rho"][:] = hydrostatic_density(cfg, ctx, fields["x"])
+        _set_block_states(cfg, ctx, fields, [len(points) for points in blocks])
     fields[WALL_ENTRY] = np.concatenate([np.full(len(fluid), -1), *(np.full(len(t), k) for k, t in enumerate(tanks))])
     _set_wall_velocities(cfg, fields)
     if MIRROR_FIELD in fields:
@@ -127,11 +128,25 @@ def build_particles(cfg: ResolvedConfig, ctx: SceneContext) -> dict[str, np.ndar
         fields[MIRROR_MAP_FIELD][len(fluid):] = np.concatenate([maps for _, maps in mirrors] or [np.zeros((0, dim, dim))])
     initial, eos = cfg.plugins["initial_condition"], cfg.plugins["eos"]
     assert isinstance(initial, InitialConditionPlugin) and isinstance(eos, EOSPlugin)
-    initial.apply(fields, fields["kind"] == FLUID, ctx, eos)
-    for family in FAMILIES:
-        if family in cfg.plugins:
-            cfg.plugins[family].start(fields, ctx)
+    with np.errstate(all="ignore"):
+        initial.apply(fields, fields["kind"] == FLUID, ctx, eos)
+        for family in FAMILIES:
+            if family in cfg.plugins:
+                cfg.plugins[family].start(fields, ctx)
+    _check_finite_start(cfg, fields)
     return fields
+
+
+def _check_finite_start(cfg: ResolvedConfig, fields: dict[str, np.ndarray]) -> None:
+    """The initial state must be finite: a value that is not comes from the config (a pressure the
+    EOS cannot invert, a velocity or size so large that the initial condition overflows)."""
+    for name, values in fields.items():
+        if values.dtype.kind == "f" and not np.isfinite(values).all():
+            bad = ~np.isfinite(values.reshape(len(values), -1)).all(axis=1)
+            raise ConfigError(
+                f"{cfg.source}: the initial state has non-finite {name} at {int(bad.sum())} particles (first at "
+                f"{np.round(fields['x'][bad][0], 4).tolist()}): check the values that set it (scene.rho0, "
+                f"scene.fluid.*.pressure, density and velocity, physics.eos, physics.initial_condition)")
 
 
 def wall_points(cfg: ResolvedConfig, k: int) -> np.ndarray:
@@ -288,13 +303,25 @@ def _check_fluid_placement(cfg: ResolvedConfig, fluid: np.ndarray) -> None:
 def check_scene(cfg: ResolvedConfig) -> None:
     """Everything about a config that needs the scene built: run by validation, before any output."""
     try:
-        ctx = scene_context(cfg)
-        fields = build_particles(cfg, ctx)
-        for plugin in cfg.plugins.values():
-            plugin.check_scene(ctx, fields)
+        with np.errstate(all="ignore"):
+            ctx = scene_context(cfg)
+            fields = build_particles(cfg, ctx)
+            for family, plugin in cfg.plugins.items():
+                plugin.check_scene(ctx, fields)
+                _check_runtime_parameters(family, plugin.runtime_parameters(ctx))
     except ConfigError as exc:
         message = str(exc)
         raise ConfigError(message if message.startswith(cfg.source) else f"{cfg.source}: {message}") from None
+    except (OverflowError, ZeroDivisionError, FloatingPointError) as exc:  # Python float arithmetic on config values
+        raise ConfigError(f"{cfg.source}: the config's values overflow the scene's arithmetic ({exc}); check the "
+                          "largest and smallest numbers it gives") from None
+
+
+def _check_runtime_parameters(family: str, params: tuple[float, ...]) -> None:
+    """The numbers a plugin hands its compiled terms must be finite (infinite cut-offs excepted)."""
+    if any(np.isnan(p) or (np.isinf(p) and p > 0) for p in params):
+        raise ConfigError(f"physics.{family}: its parameters give non-finite numbers for this scene {params}; "
+                          "check the values of physics." + family)
 
 
 def fluid_surface(cfg: ResolvedConfig, up: np.ndarray, x: np.ndarray, reach: float) -> np.ndarray:

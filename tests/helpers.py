@@ -5,6 +5,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from click.testing import CliRunner
 from conftest import CONFIGS, small_tank
 
 import sphfw
@@ -149,3 +150,11 @@ def assert_finite_output(outdir: Path) -> None:
         for name, values in snap.data_vars.items():
             if values.dtype.kind == "f":
                 assert np.isfinite(values.values).all(), (path.name, name)
+
+
+def cli_runner() -> CliRunner:
+    """click's test runner with stderr kept apart from stdout (click < 8.2 mixes them unless told)."""
+    try:
+        return CliRunner(mix_stderr=False)  # type: ignore[call-arg]
+    except TypeError:  # click >= 8.2 always keeps them apart and has no such argument
+        return CliRunner()

@@ -17,8 +17,8 @@ from typing import Any
 
 import pytest
 import yaml
-from click.testing import CliRunner
 from conftest import CONFIGS, load_yaml
+from helpers import cli_runner
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -158,7 +158,7 @@ def schema_configs(draw: st.DrawFn) -> dict[str, Any]:
 @given(schema_configs())
 def test_configs_from_the_schema_validate_or_exit_2_with_a_message(config: dict[str, Any]) -> None:
     CONFIG_FILE.write_text(yaml.safe_dump(config))
-    result = CliRunner().invoke(main, ["validate", str(CONFIG_FILE)])
+    result = cli_runner().invoke(main, ["validate", str(CONFIG_FILE)])
     assert isinstance(result.exception, SystemExit | None), result.exception
     assert result.exit_code in (0, 2), result.output
     if result.exit_code == 2:

@@ -59,8 +59,10 @@ def assert_stopped_by(check: str, done: subprocess.CompletedProcess[str], outdir
     # no walls: the block falls out of the bottom of its domain at t = sqrt(2 * 0.5 / g) = 0.32 s
     ("domain", TANK, ["scene.dx=0.1", "scene.walls=[]", "scene.domain={lower: [-0.5, -0.5], upper: [1.5, 1.5]}"],
      ["left the domain", "ids ["]),
-    # mirror ghosts let the dam-break surge through at the wall (docs/validation.md)
-    ("leakage", DAM_BREAK, ["scene.dx=0.05", "physics.boundary=mirror_ghost", "run.t_end=2.0"],
+    # the tank's water thrown at its left wall at 20 m/s (Mach 0.45): the dynamic wall particles'
+    # pressure, which grows with their compression, cannot stop it within the 3 layers
+    ("leakage", TANK, ["scene.dx=0.1", "run.t_end=0.5",
+                       "scene.fluid=[{box: {lower: [0.0, 0.0], upper: [1.0, 1.0]}, velocity: [-20.0, 0.0]}]"],
      ["inside or behind a wall", "ids ["]),
 ])
 def test_each_check_stops_a_run_that_trips_it(tmp_path: Path, check: str, config: Path, settings: list[str],

@@ -11,8 +11,9 @@ import h5py
 import pytest
 import xarray as xr
 import yaml
-from click.testing import CliRunner, Result
+from click.testing import Result
 from conftest import small_tank
+from helpers import cli_runner
 
 import sphfw.io
 from sphfw.cli import main
@@ -21,7 +22,7 @@ from sphfw.errors import ConfigError
 
 
 def sphfw_cli(*args: str) -> Result:
-    return CliRunner().invoke(main, list(args))
+    return cli_runner().invoke(main, list(args))
 
 
 def write(path: Path, data: dict) -> Path:
