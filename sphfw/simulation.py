@@ -37,6 +37,7 @@ from .plugin import (
     SceneContext,
     TimestepPlugin,
 )
+from .probes import Probes
 from .registry import FAMILIES
 
 log = logging.getLogger("sphfw")
@@ -309,6 +310,7 @@ def check_scene(cfg: ResolvedConfig) -> None:
             for family, plugin in cfg.plugins.items():
                 plugin.check_scene(ctx, fields)
                 _check_runtime_parameters(family, plugin.runtime_parameters(ctx))
+            Probes.from_config(cfg, fields)  # the fields they sample exist in this scheme
     except ConfigError as exc:
         message = str(exc)
         raise ConfigError(message if message.startswith(cfg.source) else f"{cfg.source}: {message}") from None

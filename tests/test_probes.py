@@ -87,16 +87,14 @@ def test_line_probe_reads_the_hydrostatic_column(tmp_path: Path) -> None:
     assert v.shape == (8, 2) and np.all(v == 0.0)
 
 
-def test_probe_configuration_errors(tmp_path: Path) -> None:
+def test_probe_configuration_errors() -> None:
     both = "output.probes={a: {point: [1.0, 1.0], line: {start: [0, 0], end: [1, 1]}}}"
     with pytest.raises(ConfigError, match="output.probes.a: give exactly one of point and line"):
         load_config(CONFIG, [both])
     with pytest.raises(ConfigError, match=r"output.probes.a.point: needs 2 coordinates"):
         load_config(CONFIG, ["output.probes={a: {point: [1.0]}}"])
-    cfg = load_config(CONFIG, [*COARSE, "output.probes={a: {point: [1.0, 1.0], fields: [p, q]}}"])
     with pytest.raises(ConfigError, match=r"output.probes.a.fields: \['q'\] are not fields of this scheme"):
-        run(cfg, tmp_path / "never")
-    assert not (tmp_path / "never").exists()  # refused before the output folder is touched
+        load_config(CONFIG, [*COARSE, "output.probes={a: {point: [1.0, 1.0], fields: [p, q]}}"])  # as validate does
 
 
 def test_walls_enter_the_interpolation_only_where_they_take_part_in_the_sums() -> None:
