@@ -461,25 +461,40 @@ def compare(ys: Yardstick, sim: Simulation, dx: float, label: str) -> None:
           f"{sim.evaluate.rebuilds}")
 
 
+CHUNK = 50
+"""Timed steps per turn: the two codes take turns of this many steps (about 0.1-0.2 s each), so
+that a change in the machine's load lands on both instead of on whichever ran at the time."""
+
+
 def check(dx: float, warmup: int, steps: int) -> None:
     """Step sphfw and the yardstick from the same start; print how far apart they are and both
-    rates over the timed steps (the two alternate in chunks, so both see the same machine load)."""
+    rates over the timed steps, taken in alternating turns of CHUNK steps (the ratio of the total
+    times, and the median and range of the turns' ratios, which show how noisy the machine was)."""
     sim = sphfw_simulation(dx)
     ys = yardstick_from(sim, dx)
     ys.copy().step()
-    for label, count in (("warm-up", warmup), ("timed", steps)):
-        rate_ys = timed_rate(ys.step, ys.n, count)
-        rate_fw = timed_rate(sim.advance, sim.state.n, count)
-        compare(ys, sim, dx, label)
-    print(f"sphfw:     {rate_fw:.4g} particle-steps/s over the timed steps")
-    print(f"yardstick: {rate_ys:.4g} particle-steps/s; sphfw / yardstick time per step = {rate_ys / rate_fw:.3f}")
+    ys.run(warmup)
+    for _ in range(warmup):
+        sim.advance()
+    compare(ys, sim, dx, "warm-up")
+    turns = []
+    for _ in range(max(1, steps // CHUNK)):
+        turns.append((CHUNK * ys.n / timed_rate(ys.step, ys.n, CHUNK),
+                      CHUNK * sim.state.n / timed_rate(sim.advance, sim.state.n, CHUNK)))
+    compare(ys, sim, dx, "timed")
+    t_ys, t_fw = (sum(t) for t in zip(*turns))
+    ratios = sorted(fw / y for y, fw in turns)
+    print(f"sphfw:     {sim.state.n * CHUNK * len(turns) / t_fw:.4g} particle-steps/s over the timed steps")
+    print(f"yardstick: {ys.n * CHUNK * len(turns) / t_ys:.4g} particle-steps/s; sphfw / yardstick time per step = "
+          f"{t_fw / t_ys:.3f} (median of {len(turns)} alternating turns of {CHUNK} steps {ratios[len(ratios) // 2]:.3f}, "
+          f"range {ratios[0]:.3f}-{ratios[-1]:.3f})")
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--dx", type=float, default=0.02, help="particle spacing (m)")
     parser.add_argument("--warmup", type=int, default=1500, help="untimed steps first (t = 0.15 s at dx = 0.02)")
-    parser.add_argument("--steps", type=int, default=500, help="timed steps")
+    parser.add_argument("--steps", type=int, default=1000, help="timed steps")
     parser.add_argument("--check", action="store_true", help="also step sphfw from the same start and compare")
     args = parser.parse_args()
     print(f"numba threads: {numba.get_num_threads()}")
