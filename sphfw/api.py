@@ -12,6 +12,7 @@ from xarray.backends import BackendArray
 from xarray.core import indexing
 
 from .config import ResolvedConfig, load_config
+from .export import snapshot_times
 from .io import read_snapshot
 from .runner import RunResult
 from .runner import run as _run_config
@@ -64,11 +65,7 @@ class RunData:
     @property
     def times(self) -> np.ndarray:
         """Snapshot times, read from the files' attributes only."""
-        times = []
-        for path in self.snapshot_files:
-            with h5py.File(path, "r") as fh:
-                times.append(float(fh.attrs["time"]))
-        return np.array(times)
+        return snapshot_times(self.snapshot_files)
 
     def snapshot(self, index: int) -> xr.Dataset:
         return read_snapshot(self.snapshot_files[index])
