@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import errno
 import json
+import os
 from pathlib import Path
 
 import h5py
@@ -108,7 +109,7 @@ class FailingDisk:
             self.snapshots += 1
             if self.snapshots == self.fail_at:
                 handle.close()
-                raise OSError(self.error, errno.errorcode[self.error])
+                raise OSError(self.error, os.strerror(self.error))
         return handle
 
 
@@ -121,7 +122,8 @@ def test_a_full_or_read_only_disk_ends_the_run_with_exit_1_and_keeps_what_was_wr
     assert result.exit_code == 1, result.output
     message = result.stderr.strip()
     assert message.startswith(f"sphfw: error: cannot write {outdir / 'snapshots' / 'snap_00002.h5'}: ")
-    assert "the 2 snapshots written before (to t = 0.005 s) are intact" in message and "Traceback" not in message
+    assert f": {os.strerror(error)}; the 2 snapshots written before (to t = 0.005 s) are intact" in message
+    assert "Traceback" not in message
     monkeypatch.undo()
     kept = sorted(p.name for p in (outdir / "snapshots").iterdir())
     assert kept == ["snap_00000.h5", "snap_00001.h5"]  # no temporary file left behind
