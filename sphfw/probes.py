@@ -99,7 +99,7 @@ class Probes:
             owner = np.repeat(np.arange(len(points)), np.diff(start))
             total = np.bincount(owner, weights, minlength=len(points))
             for field in probe.fields:
-                values = f[field][index].reshape(len(index), -1)
+                values = f[field][index].reshape(len(index), int(np.prod(f[field].shape[1:])))
                 sums = np.stack([np.bincount(owner, weights * values[:, c], minlength=len(points))
                                  for c in range(values.shape[1])], axis=1)
                 with np.errstate(invalid="ignore", divide="ignore"):

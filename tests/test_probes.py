@@ -34,20 +34,22 @@ def cubic_spline_2d(r: np.ndarray, h: np.ndarray) -> np.ndarray:
     return 10 / (7 * np.pi) / h**2 * np.where(q < 1, inner, np.where(q < 2, outer, 0.0))
 
 
-def offline_shepard(snapshot: Path, point: list[float], field: str) -> float:
-    """sum_j f_j V_j W / sum_j V_j W over fluid and wall particles (dynamic walls take part in the sums)."""
+def offline_shepard(snapshot: Path, point: list[float], field: str, walls: bool = True) -> float:
+    """sum_j f_j V_j W / sum_j V_j W over fluid and (unless ``walls`` is false) wall particles
+    (dynamic walls take part in the sums); NaN where no counted particle is in reach."""
     with h5py.File(snapshot) as fh:
         x, h, m, rho, kind, values = (fh[k][()] for k in ("x", "h", "m", "rho", "kind", field))
-    counted = kind != 2
+    counted = kind != 2 if walls else kind == 0
     weight = m / rho * cubic_spline_2d(np.linalg.norm(x - np.asarray(point), axis=1), h) * counted
-    return float((weight * values).sum() / weight.sum())
+    return float((weight * values).sum() / weight.sum()) if weight.sum() > 0 else float("nan")
 
 
 @pytest.fixture(scope="module")
 def dam_break(tmp_path_factory: pytest.TempPathFactory) -> Path:
     outdir = tmp_path_factory.mktemp("probes") / "run"
     cfg = load_config(CONFIG, [*COARSE, "run.t_end=1.0", "output.every=0.05",
-                               f"output.probes={{wall: {{point: {WALL_PROBE}}}}}"])
+                               (f"output.probes={{wall: {{point: {WALL_PROBE}}}, "
+                                f"fluid: {{point: {WALL_PROBE}, include_walls: false}}}}")])
     run(cfg, outdir)
     return outdir
 
@@ -67,6 +69,19 @@ def test_wall_pressure_probe_matches_the_snapshots_interpolated_offline(dam_brea
     rho_g_h = 1000.0 * 9.81 * 2.0
     assert np.abs(sampled[probe_times < 0.7]).max() < 0.01 * rho_g_h
     assert sampled[probe_times > 0.7].max() > rho_g_h
+
+
+def test_a_fluid_only_probe_samples_nan_until_the_fluid_arrives(dam_break: Path) -> None:
+    """Walls left out, the probe on the dry wall has no neighbour until the front reaches it: NaN
+    then (not a failed run), and afterwards the fluid-only interpolation of the snapshots."""
+    with xr.open_dataset(dam_break / "diagnostics.nc") as ds:
+        sampled = ds["probe_fluid_p"].values
+    snapshots = sorted((dam_break / "snapshots").glob("snap_*.h5"))
+    offline = np.array([offline_shepard(path, WALL_PROBE, "p", walls=False) for path in snapshots])
+    assert np.isnan(sampled[0]) and np.isfinite(sampled[-1])
+    np.testing.assert_array_equal(np.isnan(sampled), np.isnan(offline))
+    wet = np.isfinite(offline)
+    np.testing.assert_allclose(sampled[wet], offline[wet], rtol=1e-9, atol=1e-9 * np.abs(offline[wet]).max())
 
 
 def test_line_probe_reads_the_hydrostatic_column(tmp_path: Path) -> None:
