@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import copy
 import difflib
+import os
 import re
 import types
 import typing
@@ -72,13 +73,50 @@ class Plane(Strict):
                                                  "u x v points into the fluid (u along x, v along y: a floor)")
 
 
-class FluidBlock(Strict):
-    """A box of fluid particles on a lattice, with its own initial state if given."""
+class Sphere(Strict):
+    """A ball (3D) or a disc (2D)."""
 
-    box: Box = Field(description="region filled with fluid particles on a lattice of spacing dx")
+    centre: list[float] = Field(json_schema_extra={"unit": "m"}, description="centre (m), one entry per dimension")
+    radius: float = Field(gt=0, json_schema_extra={"unit": "m"}, description="radius (m)")
+
+    def solid(self) -> geometry.Sphere:
+        return geometry.Sphere(np.asarray(self.centre, dtype=float), self.radius)
+
+
+class Cylinder(Strict):
+    """A circular cylinder along a coordinate axis, with flat end caps (3D)."""
+
+    centre: list[float] = Field(json_schema_extra={"unit": "m"}, description="the middle of its axis (m), 3 coordinates")
+    radius: float = Field(gt=0, json_schema_extra={"unit": "m"}, description="radius (m)")
+    length: float = Field(gt=0, json_schema_extra={"unit": "m"}, description="length along the axis, cap to cap (m)")
+    axis: Literal["x", "y", "z"] = Field("z", json_schema_extra={"unit": "-"}, description="the axis it lies along")
+
+    def solid(self, open_caps: tuple[str, ...] = ()) -> geometry.Cylinder:
+        return geometry.Cylinder(np.asarray(self.centre, dtype=float), self.radius, self.length, "xyz".index(self.axis),
+                                 open_caps)
+
+
+SURFACE_DESCRIPTION = ("a closed triangle mesh file (STL, OBJ, PLY or OFF; m), relative to the config's folder "
+                       "(needs pip install 'sphfw[stl]')")
+POINTS_DESCRIPTION = ("a file of particle positions (m), relative to the config's folder: .npy of shape (N, D), or "
+                      "CSV with a header naming the columns x, y (2D) and z (3D)")
+
+
+class FluidBlock(Strict):
+    """A region of fluid particles with its own initial state if given: a box (or the ellipsoid
+    inscribed in it), a sphere, a cylinder, a closed mesh (each on a lattice of spacing dx) or a
+    file of particle positions."""
+
+    box: Box | None = Field(None, description="a box filled with fluid particles on a lattice of spacing dx")
     shape: Literal["box", "ellipsoid"] = Field(
         "box", json_schema_extra={"unit": "-"},
-        description="fill the whole box, or only the ellipse (2D) or ellipsoid (3D) inscribed in it: a drop")
+        description="box: fill the whole box, or only the ellipse (2D) or ellipsoid (3D) inscribed in it: a drop")
+    sphere: Sphere | None = Field(None, description="or a ball (3D) or disc (2D) of fluid (m)")
+    cylinder: Cylinder | None = Field(None, description="or a cylinder of fluid (m, 3D)")
+    surface: str | None = Field(None, json_schema_extra={"unit": "-"},
+                                description=f"or the solid inside {SURFACE_DESCRIPTION}, filled on the lattice (3D)")
+    points: str | None = Field(None, json_schema_extra={"unit": "-"},
+                               description=f"or {POINTS_DESCRIPTION}; each particle owns a cell of dx")
     dx: float | None = Field(None, gt=0, json_schema_extra={"unit": "m"},
                              description="particle spacing in this block (m); default scene.dx")
     density: float | None = Field(None, gt=0, json_schema_extra={"unit": "kg/m^3"},
@@ -93,6 +131,20 @@ class FluidBlock(Strict):
     material: str | None = Field(None, json_schema_extra={"unit": "-"},
                                  description="name of a scene.materials entry; default the scene's own fluid "
                                              "(scene.rho0, physics.eos)")
+
+    def region(self, dx: float) -> geometry.Region:
+        """The block's geometry, its particles at spacing ``dx`` (checked: exactly one region given)."""
+        if self.box is not None:
+            return geometry.BoxRegion(np.asarray(self.box.lower, dtype=float), np.asarray(self.box.upper, dtype=float),
+                                      self.shape)
+        if self.sphere is not None:
+            return self.sphere.solid()
+        if self.cylinder is not None:
+            return self.cylinder.solid()
+        if self.surface is not None:
+            return geometry.Surface(geometry.load_surface(self.surface))
+        assert self.points is not None
+        return geometry.PointSet(geometry.load_points(self.points), dx)
 
 
 class Material(Strict):
@@ -144,38 +196,71 @@ class Motion(Strict):
         return amplitude * np.sin(phase), amplitude * omega * np.cos(phase), -amplitude * omega**2 * np.sin(phase)
 
 
+REGION_KINDS = ("box", "sphere", "cylinder", "surface", "points")
+"""The keys of a ``scene.fluid`` block that give its geometry, exactly one per block."""
+WALL_KINDS = ("inner", "obstacle", "sphere", "cylinder", "surface", "points", "polyline", "plane")
+"""The keys of a ``scene.walls`` entry that give its geometry, exactly one per entry."""
+
+
 class Tank(Strict):
     """Walls around the box ``inner`` (``layers`` rows of boundary particles outside it), inside
-    the solid box ``obstacle``, along a 2D ``polyline`` (the rows on its ``side``) or under a 3D
-    ``plane`` rectangle."""
+    a solid in the fluid (the box ``obstacle``, a ``sphere``, a ``cylinder`` or the closed mesh of
+    a ``surface`` file: the rows lie inside it), along a 2D ``polyline`` (the rows on its
+    ``side``), under a 3D ``plane`` rectangle, or read from a ``points`` file."""
 
-    inner: Box | None = Field(None, description="the box the walls enclose (m); or give an obstacle, a polyline or a plane")
+    inner: Box | None = Field(None, description="the box the walls enclose (m); or give one of the other shapes")
     polyline: list[list[float]] | None = Field(
         None, json_schema_extra={"unit": "m"},
         description="2D: the vertices (m) of a wall line, e.g. a sloping beach; the walls lie on its side")
-    side: Literal["left", "right"] = Field(
-        "right", json_schema_extra={"unit": "-"},
-        description="polyline: the side of the walking direction (first vertex to last) the walls lie on")
+    side: Literal["left", "right"] | None = Field(
+        None, json_schema_extra={"unit": "-"},
+        description="polyline: the side of the walking direction (first vertex to last) the walls lie on; "
+                    "default right")
     plane: Plane | None = Field(None, description="3D: a rectangle of wall, e.g. a sloping floor; the rows lie behind it")
     obstacle: Box | None = Field(None, description="a solid box in the fluid (m), e.g. an obstacle in a tank; the rows "
                                                    "lie inside it")
+    sphere: Sphere | None = Field(None, description="a solid ball (3D) or disc (2D) in the fluid (m); the rows lie "
+                                                    "inside it")
+    cylinder: Cylinder | None = Field(None, description="a solid cylinder in the fluid (m, 3D), e.g. a pile; the rows "
+                                                        "lie inside it")
+    surface: str | None = Field(None, json_schema_extra={"unit": "-"},
+                                description=f"the solid inside {SURFACE_DESCRIPTION}, in the fluid (3D); the rows lie "
+                                            "inside it")
+    points: str | None = Field(None, json_schema_extra={"unit": "-"},
+                               description=f"{POINTS_DESCRIPTION}: the wall particles as they are (layers is ignored; "
+                                           "no mirror images)")
     layers: int = Field(3, ge=1, le=10, json_schema_extra={"unit": "1"}, description="rows of boundary particles")
-    open: list[Side] = Field(default_factory=lambda: ["top"], json_schema_extra={"unit": "-"},
-                             description="box: sides without a wall (default top); obstacle: faces without a wall "
-                                         "(default none; e.g. the bottom of one standing on a floor)")
+    open: list[Side] | None = Field(
+        None, json_schema_extra={"unit": "-"},
+        description="box: sides without a wall (default [top]); obstacle: faces without a wall (default none; e.g. "
+                    "the bottom of one standing on a floor); cylinder: end caps without a wall (default none; the "
+                    "sides along its axis)")
 
-    def shape(self) -> geometry.BoxWall | geometry.ObstacleWall | geometry.PolylineWall | geometry.PlaneWall:
-        """The wall's geometry (checked: exactly one of inner, obstacle, polyline and plane is given)."""
+    def kind(self) -> str:
+        """The geometry key given (the first, if a config gives several: validation refuses it)."""
+        return next((name for name in WALL_KINDS if getattr(self, name) is not None), "inner")
+
+    def shape(self) -> geometry.Wall:
+        """The wall's geometry (checked: exactly one of the ``WALL_KINDS`` is given)."""
+        solid_faces = tuple(self.open or ())  # a solid's default: every face closed
         if self.obstacle is not None:
-            open_faces = tuple(self.open) if "open" in self.model_fields_set else ()
             return geometry.ObstacleWall(np.asarray(self.obstacle.lower, dtype=float),
-                                         np.asarray(self.obstacle.upper, dtype=float), open_faces)
+                                         np.asarray(self.obstacle.upper, dtype=float), solid_faces)
         if self.inner is not None:
             return geometry.BoxWall(np.asarray(self.inner.lower, dtype=float), np.asarray(self.inner.upper, dtype=float),
-                                    tuple(self.open))
+                                    tuple(["top"] if self.open is None else self.open))
+        if self.sphere is not None:
+            return self.sphere.solid()
+        if self.cylinder is not None:
+            return self.cylinder.solid(solid_faces)
+        if self.surface is not None:
+            return geometry.Surface(geometry.load_surface(self.surface))
+        if self.points is not None:
+            return geometry.PointSet(geometry.load_points(self.points))
         if self.plane is not None:
             return geometry.PlaneWall(np.asarray(self.plane.corner, dtype=float), np.asarray(self.plane.edges, dtype=float))
-        return geometry.PolylineWall(np.asarray(self.polyline, dtype=float), self.side)
+        return geometry.PolylineWall(np.asarray(self.polyline, dtype=float), self.side or "right")
+
     velocity: list[float] | None = Field(
         None, json_schema_extra={"unit": "m/s"},
         description="velocity of the wall (m/s), e.g. a lid or a moving plate: its particles carry it "
@@ -220,6 +305,10 @@ class Scene(Strict):
         "particle (the highest block top above it; beside every block, the nearest blocks'); "
         "(with summation density the first kernel sum then sets the density)",
     )
+
+    def fluid_regions(self) -> list[geometry.Region]:
+        """Each fluid block's geometry, at the block's own spacing."""
+        return [block.region(block.dx or self.dx) for block in self.fluid]
 
 
 Action = Literal["fail", "warn", "off"]
@@ -550,34 +639,91 @@ def _check_scene_shapes(scene: Scene, source: str) -> None:
 
     if scene.gravity is not None and len(scene.gravity) != dim:
         raise ConfigError(f"{source}: scene.gravity: needs {dim} components (scene.dimension = {dim})")
+    base = Path(source).parent
     for k, block in enumerate(scene.fluid):
-        check_box(block.box, f"scene.fluid.{k}.box")
+        where = f"{source}: scene.fluid.{k}"
+        if sum(getattr(block, name) is not None for name in REGION_KINDS) != 1:
+            raise ConfigError(f"{where}: give exactly one of box, sphere, cylinder, surface (a mesh file) and points "
+                              f"(a file of positions)")
+        if block.box is not None:
+            check_box(block.box, f"scene.fluid.{k}.box")
+        elif block.shape != "box":
+            raise ConfigError(f"{where}.shape: applies to a box")
+        _check_solid(block, where, dim, base)
         if block.material is not None and block.material not in scene.materials:
             known = ", ".join(scene.materials) or "none: add them under scene.materials"
-            raise ConfigError(f"{source}: scene.fluid.{k}.material: unknown material {block.material!r} (materials: {known})")
+            raise ConfigError(f"{where}.material: unknown material {block.material!r} (materials: {known})")
         if block.velocity is not None and len(block.velocity) != dim:
-            raise ConfigError(f"{source}: scene.fluid.{k}.velocity: needs {dim} components (scene.dimension = {dim})")
+            raise ConfigError(f"{where}.velocity: needs {dim} components (scene.dimension = {dim})")
     if scene.domain is not None:
         check_box(Box(lower=scene.domain.lower, upper=scene.domain.upper), "scene.domain")
         if scene.domain.periodic and len(scene.domain.periodic) != dim:
             raise ConfigError(f"{source}: scene.domain.periodic: needs {dim} entries (scene.dimension = {dim})")
     for k, tank in enumerate(scene.walls):
-        _check_wall_motion(tank, f"{source}: scene.walls.{k}", dim)
-        if sum(shape is not None for shape in (tank.inner, tank.obstacle, tank.polyline, tank.plane)) != 1:
-            raise ConfigError(f"{source}: scene.walls.{k}: give exactly one of inner (a box), obstacle (a solid box), "
-                              f"polyline (2D) and plane (3D)")
+        where = f"{source}: scene.walls.{k}"
+        _check_wall_motion(tank, where, dim)
+        if sum(getattr(tank, name) is not None for name in WALL_KINDS) != 1:
+            raise ConfigError(f"{where}: give exactly one of inner (a box), obstacle (a solid box), sphere, cylinder, "
+                              f"surface (a mesh file), points (a file of positions), polyline (2D) and plane (3D)")
         if tank.polyline is not None:
-            _check_polyline(tank, f"{source}: scene.walls.{k}", dim)
+            _check_polyline(tank, where, dim)
             continue
         if tank.plane is not None:
-            _check_plane(tank, f"{source}: scene.walls.{k}", dim)
+            _check_plane(tank, where, dim)
+            continue
+        if tank.inner is None and tank.obstacle is None:
+            _check_solid(tank, where, dim, base)
+            _check_open_caps(tank, where)
             continue
         box_key = "inner" if tank.inner is not None else "obstacle"
         check_box(tank.inner or tank.obstacle, f"scene.walls.{k}.{box_key}")
-        allowed = {1: {"left", "right"}, 2: {"left", "right", "bottom", "top"}}.get(dim)
-        bad = [s for s in tank.open if allowed is not None and s not in allowed]
+        names = [side for pair in geometry.side_names(dim) for side in pair]
+        bad = [s for s in tank.open or () if s not in names]
         if bad:
-            raise ConfigError(f"{source}: scene.walls.{k}.open: {bad} are not sides of a {dim}D box")
+            raise ConfigError(f"{where}.open: {bad} are not sides of a {dim}D box")
+        if tank.obstacle is not None and set(names) <= set(tank.open or ()):
+            raise ConfigError(f"{where}.open: an obstacle needs at least one closed face")
+
+
+def _check_solid(owner: FluidBlock | Tank, where: str, dim: int, base: Path) -> None:
+    """The sphere, cylinder, mesh file or point file of a fluid block or a wall entry: centres of
+    the scene's dimension; a file found relative to ``base`` (the config's folder) and read, its
+    absolute path put in place of the one given, so that the resolved config (the run folder's
+    config.yaml) names the same file wherever it is read from."""
+    if owner.sphere is not None and len(owner.sphere.centre) != dim:
+        raise ConfigError(f"{where}.sphere.centre: needs {dim} coordinates (scene.dimension = {dim})")
+    if owner.cylinder is not None:
+        if dim != 3:
+            raise ConfigError(f"{where}.cylinder: cylinders are 3D (scene.dimension = {dim}); a disc is a sphere in 2D")
+        if len(owner.cylinder.centre) != 3:
+            raise ConfigError(f"{where}.cylinder.centre: needs 3 coordinates")
+    if owner.surface is not None and dim != 3:
+        raise ConfigError(f"{where}.surface: meshes bound 3D solids (scene.dimension = {dim})")
+    for key, load in (("surface", geometry.load_surface), ("points", geometry.load_points)):
+        if getattr(owner, key) is None:
+            continue
+        path = os.path.abspath(base / getattr(owner, key))
+        setattr(owner, key, path)
+        try:
+            loaded = load(path)
+        except geometry.GeometryFileError as exc:
+            raise ConfigError(f"{where}.{key}: {exc}") from None
+        if key == "points" and loaded.shape[1] != dim:
+            raise ConfigError(f"{where}.points: {path}: its points have {loaded.shape[1]} coordinates "
+                              f"(scene.dimension = {dim})")
+
+
+def _check_open_caps(tank: Tank, where: str) -> None:
+    """Only a cylinder's end caps can be left open (the sides along its axis)."""
+    if tank.open is None:
+        return
+    if tank.cylinder is None:
+        raise ConfigError(f"{where}.open: applies to box walls (inner), obstacles and cylinders, not to a {tank.kind()}")
+    caps = geometry.side_names(3)["xyz".index(tank.cylinder.axis)]
+    bad = [s for s in tank.open if s not in caps]
+    if bad:
+        raise ConfigError(f"{where}.open: {bad} are not end caps of a cylinder along {tank.cylinder.axis} "
+                          f"(its caps: {', '.join(caps)})")
 
 
 def _check_probes(output: OutputSettings, dim: int, source: str) -> None:
@@ -599,7 +745,7 @@ def _check_polyline(tank: Tank, where: str, dim: int) -> None:
         raise ConfigError(f"{where}.polyline: needs at least two vertices of 2 coordinates")
     if np.any(np.sqrt((np.diff(np.asarray(vertices, dtype=float), axis=0) ** 2).sum(axis=1)) <= 0.0):
         raise ConfigError(f"{where}.polyline: two consecutive vertices coincide")
-    if "open" in tank.model_fields_set:
+    if tank.open is not None:
         raise ConfigError(f"{where}.open: applies to box walls (inner), not to a polyline")
 
 
@@ -617,7 +763,7 @@ def _check_plane(tank: Tank, where: str, dim: int) -> None:
     if abs(u @ v) > 1e-9 * lengths[0] * lengths[1]:
         raise ConfigError(f"{where}.plane.edges: u and v must be perpendicular (u . v = {u @ v:g})")
     for name in ("open", "side"):
-        if name in tank.model_fields_set:
+        if getattr(tank, name) is not None:
             raise ConfigError(f"{where}.{name}: does not apply to a plane")
 
 

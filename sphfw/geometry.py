@@ -1,20 +1,66 @@
-"""Particle generators: lattice-filled boxes and layered walls, in 1, 2 and 3 dimensions.
+"""Particle generators: lattice-filled boxes and solids, layered walls, imported meshes and
+point sets, in 1, 2 and 3 dimensions.
 
 Particles sit at cell centres of a Cartesian lattice of spacing dx, so a fluid box and the
-walls around it (``wall_layers`` of the same box) share one lattice and never overlap.
+walls around it (``wall_layers`` of the same box) share one lattice and never overlap. Spheres,
+cylinders and meshes take the sites of the lattice anchored at the origin (``origin_lattice``),
+which every box whose corners are whole multiples of dx shares.
 """
 from __future__ import annotations
 
+import abc
+import functools
+import warnings
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
+
+if TYPE_CHECKING:
+    import trimesh
+
+
+class Wall(Protocol):
+    """The geometry of a ``scene.walls`` entry, as the scene builder, the boundary plugins'
+    mirror fields and the leakage count use it."""
+
+    def particles(self, spacing: float, layers: int, first_row: str) -> np.ndarray:
+        """The wall particles, laid out as a boundary plugin's ``WallLayout`` asks."""
+
+    def mirror(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(images of the wall particles across the wall surface, linear parts of the mirror maps (N, D, D))."""
+
+    def behind(self, points: np.ndarray, thickness: float) -> np.ndarray:
+        """Which points have got into or behind the wall (leaked)."""
+
+    def encloses(self, points: np.ndarray) -> np.ndarray | None:
+        """Which points lie inside the box the wall surrounds; None for a wall that surrounds nothing."""
+
+    def translated(self, shift: np.ndarray) -> Wall:
+        """The wall moved by ``shift`` (a wall with a motion law)."""
+
+    def sites(self, dx: float, layers: int) -> float:
+        """About how many particles the wall holds at spacing dx, before laying them out."""
+
+
+class Region(Protocol):
+    """The geometry of a ``scene.fluid`` block."""
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """(lower, upper): the box the block's particles, with their cells, lie in."""
+
+    def fill(self, dx: float) -> np.ndarray:
+        """The block's fluid particles at spacing dx."""
+
 
 AXIS_SIDES = (("left", "right"), ("bottom", "top"), ("back", "front"))
 """Names of the lower and upper side along each axis; in 3D the vertical axis is z."""
 
 
-def _side_names(dim: int) -> tuple[tuple[str, str], ...]:
+def side_names(dim: int) -> tuple[tuple[str, str], ...]:
+    """(lower, upper) side names along each axis of a ``dim``-dimensional box (z up in 3D)."""
     if dim == 3:
         return (("left", "right"), ("back", "front"), ("bottom", "top"))
     return AXIS_SIDES[:dim]
@@ -45,7 +91,7 @@ def _outer_box(lower: np.ndarray, upper: np.ndarray, thickness: float, open_side
     """The box [lower, upper] grown by ``thickness`` on every closed side."""
     outer_lo = lower.copy()
     outer_hi = upper.copy()
-    for axis, (lo_name, hi_name) in enumerate(_side_names(len(lower))):
+    for axis, (lo_name, hi_name) in enumerate(side_names(len(lower))):
         if lo_name not in open_sides:
             outer_lo[axis] -= thickness
         if hi_name not in open_sides:
@@ -76,7 +122,7 @@ def boundary_rows(lower: Sequence[float], upper: Sequence[float], spacing: float
     within = np.all((points > lower - tolerance) & (points < upper + tolerance), axis=1)
     on_closed_side = np.zeros(len(points), dtype=bool)
     at_open_upper_side = np.zeros(len(points), dtype=bool)
-    for axis, (lo_name, hi_name) in enumerate(_side_names(len(lower))):
+    for axis, (lo_name, hi_name) in enumerate(side_names(len(lower))):
         if lo_name not in open_sides:
             on_closed_side |= np.abs(points[:, axis] - lower[axis]) < tolerance
         at_upper = np.abs(points[:, axis] - upper[axis]) < tolerance
@@ -96,7 +142,7 @@ def mirror_points(points: np.ndarray, lower: Sequence[float], upper: Sequence[fl
     lower = np.asarray(lower, dtype=float)
     upper = np.asarray(upper, dtype=float)
     images = np.array(points, dtype=float, copy=True)
-    for axis, (lo_name, hi_name) in enumerate(_side_names(len(lower))):
+    for axis, (lo_name, hi_name) in enumerate(side_names(len(lower))):
         if lo_name not in open_sides:
             below = images[:, axis] < lower[axis]
             images[below, axis] = 2.0 * lower[axis] - images[below, axis]
@@ -115,7 +161,7 @@ def behind_wall(points: np.ndarray, lower: Sequence[float], upper: Sequence[floa
     below, above = points < lower, points > upper
     closed = np.zeros(len(points), dtype=bool)
     through_open = np.zeros(len(points), dtype=bool)
-    for axis, sides in enumerate(_side_names(len(lower))):
+    for axis, sides in enumerate(side_names(len(lower))):
         for side, beyond in zip(sides, (below[:, axis], above[:, axis])):
             if side in open_sides:
                 through_open |= beyond
@@ -274,64 +320,380 @@ class BoxWall:
         return float(np.prod((self.upper - self.lower + 2 * layers * dx) / dx))
 
 
+def _face(points: np.ndarray, axis: int, level: float, outward: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(depth below, closest point on, outward unit normal of) the plane x[axis] = level, for a
+    face of a solid whose outward normal is ``outward`` (+-1) times the axis' unit vector."""
+    closest = np.array(points, dtype=float, copy=True)
+    closest[:, axis] = level
+    normal = np.zeros_like(closest)
+    normal[:, axis] = outward
+    return outward * (level - points[:, axis]), closest, normal
+
+
+def _nearest_face(faces: Sequence[tuple[np.ndarray, np.ndarray, np.ndarray]]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Of several faces' (depth, closest point, normal), each point's at its least deep face."""
+    depths = np.stack([depth for depth, _, _ in faces], axis=1)
+    nearest = np.argmin(depths, axis=1)
+    rows = np.arange(len(depths))
+    closest = np.stack([c for _, c, _ in faces], axis=1)[rows, nearest]
+    normal = np.stack([n for _, _, n in faces], axis=1)[rows, nearest]
+    return depths[rows, nearest], closest, normal
+
+
+def reflection(points: np.ndarray, closest: np.ndarray, normal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(images, linear parts of the mirror maps (N, D, D)): each point reflected through its
+    closest surface point, across the plane tangent there: 2 c - x, and I - 2 n n^T."""
+    maps = np.eye(points.shape[1])[None] - 2.0 * normal[:, :, None] * normal[:, None, :]
+    return np.ascontiguousarray(2.0 * closest - points), maps
+
+
+def origin_lattice(lower: np.ndarray, upper: np.ndarray, dx: float) -> np.ndarray:
+    """The sites dx (k + 1/2) (k an integer, along each axis) of the lattice anchored at the
+    origin that lie in the cells meeting [lower, upper]: every box whose corners are whole
+    multiples of dx shares this lattice, whatever its size."""
+    return lattice(np.floor(lower / dx) * dx, np.ceil(upper / dx) * dx, dx)
+
+
+class SolidBody(abc.ABC):
+    """A solid: as a fluid region its lattice sites are filled with fluid; as a wall (an obstacle
+    in the fluid) its ``layers`` rows of boundary particles lie inside it, on the lattice, within
+    ``layers`` spacings below its closed surface, mirrored through their nearest surface point.
+
+    The rows are lattice sites rather than shells parallel to the surface: the fluid around the
+    solid sits on the same lattice (boxes whose corners are whole multiples of dx), so fluid and
+    wall particles start a whole spacing apart, none closer, each owning a cell of dx^D (the
+    walls' mass rho0 dx^D is exact) and a kernel sum over fluid and rows together sees an
+    unbroken lattice. The price is a surface stepped by up to a spacing, which the mirror images
+    (taken through the true surface) and the kernel's width smooth over."""
+
+    @abc.abstractmethod
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """(lower, upper): the box the solid lies in."""
+
+    @abc.abstractmethod
+    def inside(self, points: np.ndarray) -> np.ndarray:
+        """Which points lie inside the solid."""
+
+    @abc.abstractmethod
+    def nearest(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(depth, closest point, outward unit normal there) of points inside the solid, on the
+        part of its surface that carries a wall (a face left open has no rows under it)."""
+
+    @abc.abstractmethod
+    def translated(self, shift: np.ndarray) -> SolidBody:
+        """The same solid moved by ``shift``."""
+
+    def fill(self, dx: float) -> np.ndarray:
+        """The sites of the origin lattice (``origin_lattice``) inside the solid: a fluid region."""
+        points = origin_lattice(*self.bounds(), dx)
+        return np.ascontiguousarray(points[self.inside(points)])
+
+    def _row_sites(self, spacing: float, layers: int, first_row: str) -> tuple[np.ndarray, float]:
+        """(candidate sites of the rows, the depth they end at). A curved surface has no lattice
+        row on it, so ``"on_boundary"`` takes the same sites as ``"half_spacing"``: the first row
+        is the sites within a spacing below the surface."""
+        return self.fill(spacing), layers * spacing
+
+    def particles(self, spacing: float, layers: int, first_row: str) -> np.ndarray:
+        """The rows: the candidate sites less deep than ``layers`` spacings below the closed surface."""
+        points, reach = self._row_sites(spacing, layers, first_row)
+        return np.ascontiguousarray(points[self.nearest(points)[0] < reach])
+
+    def mirror(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(images, linear parts of the mirror maps): each point reflected through its nearest
+        point on the closed surface, out into the fluid, across the tangent plane there."""
+        _, closest, normal = self.nearest(points)
+        return reflection(points, closest, normal)
+
+    def behind(self, points: np.ndarray, thickness: float) -> np.ndarray:
+        """Points inside the solid (at any depth)."""
+        return self.inside(points)
+
+    def encloses(self, points: np.ndarray) -> None:
+        return None
+
+    def sites(self, dx: float, layers: int) -> float:
+        """An upper bound of the particle count: the lattice of the whole bounding box."""
+        lower, upper = self.bounds()
+        return float(np.prod((upper - lower) / dx + 1))
+
+
 @dataclass(frozen=True)
-class ObstacleWall:
+class ObstacleWall(SolidBody):
     """A solid box [lower, upper] in the fluid (an obstacle): the walls fill it from its faces
-    inwards, leaving the faces in ``open_sides`` without a wall (one standing on a floor)."""
+    inwards, leaving the faces in ``open_sides`` without a wall (one standing on a floor). Its
+    rows continue the lattice anchored at its lower corner."""
 
     lower: np.ndarray
     upper: np.ndarray
     open_sides: tuple[str, ...] = ()
 
-    def _depth(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(depth below the nearest closed face, that face's index: 2 axis for the lower side,
-        2 axis + 1 for the upper)."""
-        depths = []
-        for axis, sides in enumerate(_side_names(len(self.lower))):
-            for side, depth in zip(sides, (points[:, axis] - self.lower[axis], self.upper[axis] - points[:, axis])):
-                depths.append(np.full(len(points), np.inf) if side in self.open_sides else depth)
-        stacked = np.stack(depths, axis=1)
-        nearest = np.argmin(stacked, axis=1)
-        return stacked[np.arange(len(points)), nearest], nearest
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        return self.lower, self.upper
 
-    def particles(self, spacing: float, layers: int, first_row: str) -> np.ndarray:
-        """The lattice inside the box within ``layers`` rows of a closed face: cell centres, the
-        first row half a spacing inside (``"half_spacing"``), or nodes, the first row on the
-        faces (``"on_boundary"``; the sides must be whole multiples of the spacing)."""
-        if first_row == "half_spacing":
-            points = lattice(self.lower, self.upper, spacing)
-            keep = self._depth(points)[0] < layers * spacing
-        else:
-            _check_whole_spacings(self.lower, self.upper, spacing)
-            points = lattice(self.lower - 0.5 * spacing, self.upper + 0.5 * spacing, spacing)
-            keep = self._depth(points)[0] < (layers - 0.5) * spacing
-        return np.ascontiguousarray(points[keep])
-
-    def mirror(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(images, linear parts of the mirror maps): each point reflected across its nearest
-        closed face (outwards, into the fluid), diag(+-1)."""
-        depth, face = self._depth(points)
-        axis, upper = face // 2, face % 2 == 1
-        images = np.array(points, dtype=float, copy=True)
-        rows = np.arange(len(points))
-        images[rows, axis] += np.where(upper, 2.0, -2.0) * depth
-        maps = np.repeat(np.eye(points.shape[1])[None], len(points), axis=0)
-        maps[rows, axis, axis] = -1.0
-        return np.ascontiguousarray(images), maps
-
-    def behind(self, points: np.ndarray, thickness: float) -> np.ndarray:
-        """Points inside the solid box (at any depth)."""
+    def inside(self, points: np.ndarray) -> np.ndarray:
         return inside_box(points, self.lower, self.upper)
 
-    def encloses(self, points: np.ndarray) -> None:
-        return None
+    def nearest(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """At the nearest closed face: for a point inside a box its nearest surface point is its
+        projection on that face."""
+        faces = [_face(points, axis, level, outward)
+                 for axis, sides in enumerate(side_names(len(self.lower)))
+                 for side, level, outward in zip(sides, (self.lower[axis], self.upper[axis]), (-1.0, 1.0))
+                 if side not in self.open_sides]
+        return _nearest_face(faces)
+
+    def _row_sites(self, spacing: float, layers: int, first_row: str) -> tuple[np.ndarray, float]:
+        """The lattice inside the box: cell centres, the first row half a spacing inside
+        (``"half_spacing"``), or nodes, the first row on the faces (``"on_boundary"``; the sides
+        must be whole multiples of the spacing)."""
+        if first_row == "half_spacing":
+            return lattice(self.lower, self.upper, spacing), layers * spacing
+        _check_whole_spacings(self.lower, self.upper, spacing)
+        return lattice(self.lower - 0.5 * spacing, self.upper + 0.5 * spacing, spacing), (layers - 0.5) * spacing
 
     def translated(self, shift: np.ndarray) -> ObstacleWall:
         return ObstacleWall(self.lower + shift, self.upper + shift, self.open_sides)
 
+
+def _unit(vectors: np.ndarray, fallback: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(lengths, unit vectors) of the rows of ``vectors``; ``fallback`` for a zero vector."""
+    length = np.sqrt((vectors**2).sum(axis=1))
+    unit = np.where(length[:, None] > 0.0, vectors / np.where(length > 0.0, length, 1.0)[:, None], fallback)
+    return length, unit
+
+
+@dataclass(frozen=True)
+class Sphere(SolidBody):
+    """A ball (3D) or a disc (2D) of ``radius`` about ``centre``."""
+
+    centre: np.ndarray
+    radius: float
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        return self.centre - self.radius, self.centre + self.radius
+
+    def inside(self, points: np.ndarray) -> np.ndarray:
+        return ((points - self.centre) ** 2).sum(axis=1) < self.radius**2
+
+    def nearest(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Along the radius through the point (the centre itself: straight up)."""
+        distance, normal = _unit(points - self.centre, np.eye(len(self.centre))[-1])
+        return self.radius - distance, self.centre + self.radius * normal, normal
+
+    def translated(self, shift: np.ndarray) -> Sphere:
+        return Sphere(self.centre + shift, self.radius)
+
+
+@dataclass(frozen=True)
+class Cylinder(SolidBody):
+    """A circular cylinder (3D) of ``radius`` and ``length`` along the coordinate ``axis``
+    (0, 1, 2), centred on ``centre``, with flat end caps; a cap named in ``open_sides`` (the
+    lower or upper side along the axis, e.g. ``bottom`` of one standing on a floor) has no wall."""
+
+    centre: np.ndarray
+    radius: float
+    length: float
+    axis: int
+    open_sides: tuple[str, ...] = ()
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        half = np.full(3, self.radius)
+        half[self.axis] = 0.5 * self.length
+        return self.centre - half, self.centre + half
+
+    def _radial(self, points: np.ndarray) -> np.ndarray:
+        """The points' offsets from the axis, perpendicular to it."""
+        offset = points - self.centre
+        offset[:, self.axis] = 0.0
+        return offset
+
+    def inside(self, points: np.ndarray) -> np.ndarray:
+        along = np.abs(points[:, self.axis] - self.centre[self.axis])
+        return (along < 0.5 * self.length) & ((self._radial(points) ** 2).sum(axis=1) < self.radius**2)
+
+    def nearest(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """At the mantle (radially; from the axis itself, towards the next coordinate axis) or at
+        a closed cap, whichever is nearer."""
+        distance, normal = _unit(self._radial(points), np.eye(3)[(self.axis + 1) % 3])
+        mantle = (self.radius - distance, points + (self.radius - distance)[:, None] * normal, normal)
+        ends = (self.centre[self.axis] - 0.5 * self.length, self.centre[self.axis] + 0.5 * self.length)
+        caps = [_face(points, self.axis, level, outward)
+                for side, level, outward in zip(side_names(3)[self.axis], ends, (-1.0, 1.0))
+                if side not in self.open_sides]
+        return _nearest_face([mantle, *caps])
+
+    def translated(self, shift: np.ndarray) -> Cylinder:
+        return Cylinder(self.centre + shift, self.radius, self.length, self.axis, self.open_sides)
+
+
+def _ragged(counts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(owner, rank) of the items of groups of ``counts`` items each, laid end to end."""
+    owner = np.repeat(np.arange(len(counts)), counts)
+    return owner, np.arange(len(owner)) - np.repeat(np.cumsum(counts) - counts, counts)
+
+
+def _triangles_over(corners: np.ndarray, columns: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Candidate (triangle, column) pairs: each triangle (corners (F, 3, 2) in x, y) with the
+    columns (C, 2) in the cells its bounding box covers, of a grid of about four columns a cell."""
+    lower, upper = columns.min(axis=0), columns.max(axis=0)
+    cells = max(1, int(np.sqrt(len(columns) / 4.0)))
+    size = np.where(upper > lower, (upper - lower) / cells, 1.0)
+
+    def cell(xy: np.ndarray) -> np.ndarray:
+        return np.clip(np.floor((xy - lower) / size).astype(np.int64), 0, cells - 1)
+
+    column_cell = cell(columns) @ np.array([cells, 1])
+    order = np.argsort(column_cell, kind="stable")
+    per_cell = np.bincount(column_cell, minlength=cells * cells)
+    first = np.cumsum(per_cell) - per_cell
+    tri_lower, tri_upper = corners.min(axis=1), corners.max(axis=1)
+    overlapping = np.flatnonzero(np.all((tri_upper >= lower) & (tri_lower <= upper), axis=1))
+    low, high = cell(tri_lower[overlapping]), cell(tri_upper[overlapping])
+    width = high - low + 1
+    tri, rank = _ragged(width[:, 0] * width[:, 1])
+    covered = (low[tri, 0] + rank // width[tri, 1]) * cells + low[tri, 1] + rank % width[tri, 1]
+    pair, within = _ragged(per_cell[covered])
+    return overlapping[tri[pair]], order[first[covered[pair]] + within]
+
+
+def mesh_inside(vertices: np.ndarray, faces: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Which points lie inside a closed triangle mesh: the parity of the triangles the ray from
+    each point up along z crosses. The crossings are found per column (the points' distinct x, y:
+    a lattice's sites share theirs), then counted above each point. A column through an edge or a
+    vertex in projection is decided as if moved by an infinitesimal (1, eps) in x, y (simulation
+    of simplicity), each edge evaluated once, in one orientation, for both its triangles: exactly
+    one of two triangles meeting over a column counts it, so no column's parity is lost."""
+    columns, column_of = np.unique(points[:, :2], axis=0, return_inverse=True)
+    column_of = column_of.ravel()
+    tri, col = _triangles_over(vertices[faces][:, :, :2], columns)
+    q = columns[col]
+    signs, weights = [], []
+    for k in range(3):  # edge k runs from corner k to corner k + 1 and faces corner k + 2
+        u, v = faces[tri, k], faces[tri, (k + 1) % 3]
+        a, b = vertices[np.minimum(u, v), :2], vertices[np.maximum(u, v), :2]
+        w = (b[:, 0] - a[:, 0]) * (q[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (q[:, 0] - a[:, 0])
+        tie = np.where(b[:, 1] != a[:, 1], a[:, 1] - b[:, 1], b[:, 0] - a[:, 0])  # d w / d(x + eps y)
+        direction = np.where(u < v, 1.0, -1.0)
+        signs.append(np.sign(np.where(w != 0.0, w, tie)) * direction)
+        weights.append(w * direction)
+    over = (signs[0] == signs[1]) & (signs[1] == signs[2]) & (signs[0] != 0.0)
+    heights = vertices[faces[tri[over]], 2]  # (M, 3)
+    w = np.stack(weights, axis=1)[over]  # barycentric weights of corners 2, 0, 1
+    crossing = (w * heights[:, [2, 0, 1]]).sum(axis=1) / w.sum(axis=1)
+    crossing_column = col[over]
+    # per point, the crossings in its column above it: sort crossings and points by (column, z)
+    column = np.concatenate([crossing_column, column_of])
+    z = np.concatenate([crossing, points[:, 2]])
+    is_crossing = np.r_[np.ones(len(crossing), dtype=np.int64), np.zeros(len(points), dtype=np.int64)]
+    order = np.lexsort((1 - is_crossing, z, column))
+    counted = np.cumsum(is_crossing[order])
+    column_start = np.searchsorted(column[order], column[order], side="left")
+    up_to = counted - (counted - is_crossing[order])[column_start]
+    above = np.bincount(crossing_column, minlength=len(columns))[column[order]] - up_to
+    inside = np.empty(len(points), dtype=bool)
+    is_point = order >= len(crossing)
+    inside[order[is_point] - len(crossing)] = above[is_point] % 2 == 1
+    return inside
+
+
+@dataclass(frozen=True, eq=False)
+class Surface(SolidBody):
+    """The solid a closed triangle mesh (``load_surface``) bounds, moved by ``offset``."""
+
+    mesh: trimesh.Trimesh
+    offset: np.ndarray = field(default_factory=lambda: np.zeros(3))
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        lower, upper = np.asarray(self.mesh.bounds, dtype=float)
+        return lower + self.offset, upper + self.offset
+
+    def inside(self, points: np.ndarray) -> np.ndarray:
+        """``mesh_inside``, for the points in the bounding box."""
+        inside = inside_box(points, *self.bounds())
+        if inside.any():
+            inside[inside] = mesh_inside(np.asarray(self.mesh.vertices), np.asarray(self.mesh.faces),
+                                         points[inside] - self.offset)
+        return inside
+
+    def nearest(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The closest point on any triangle (trimesh's, through an r-tree of the triangles).
+        Where the way there runs along the triangle's normal (its plane as near as the
+        triangle, to 1e-4), that normal and the point's projection on the plane, exact (trimesh's
+        point is good to about 1e-8 m); where it ends on an edge or a vertex, the normal along
+        the way, so that a point behind a concave edge mirrors through the edge."""
+        if len(points) == 0:
+            return np.zeros(0), np.zeros((0, 3)), np.zeros((0, 3))
+        p = points - self.offset
+        closest, distance, triangle = self.mesh.nearest.on_surface(p)
+        face = np.asarray(self.mesh.face_normals)[triangle]
+        to_plane = ((np.asarray(self.mesh.triangles)[triangle, 0] - p) * face).sum(axis=1)
+        along_normal = to_plane >= (1.0 - 1e-4) * distance
+        depth = np.where(along_normal, to_plane, distance)
+        closest = np.where(along_normal[:, None], p + to_plane[:, None] * face, closest)
+        normal = np.where(along_normal[:, None], face, _unit(closest - p, face)[1])
+        return depth, closest + self.offset, normal
+
+    def _row_sites(self, spacing: float, layers: int, first_row: str) -> tuple[np.ndarray, float]:
+        """The sites inside, less those surely deeper than the rows: a point of a triangle lies
+        within the triangle's longest edge of each of its corners, so a site that far beyond the
+        rows from every vertex is deeper than them (the nearest-point query is costly inside)."""
+        sites, reach = super()._row_sites(spacing, layers, first_row)
+        to_vertex = self.mesh.kdtree.query(sites - self.offset)[0] if len(sites) else np.zeros(0)
+        return sites[to_vertex < reach + float(self.mesh.edges_unique_length.max())], reach
+
+    def translated(self, shift: np.ndarray) -> Surface:
+        return Surface(self.mesh, self.offset + shift)
+
+
+@dataclass(frozen=True)
+class BoxRegion:
+    """A fluid box [lower, upper] on the lattice anchored at its lower corner, filled whole or
+    (``shape="ellipsoid"``) only in the ellipse or ellipsoid inscribed in it."""
+
+    lower: np.ndarray
+    upper: np.ndarray
+    shape: str = "box"
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        return self.lower, self.upper
+
+    def fill(self, dx: float) -> np.ndarray:
+        return filled_box(self.lower, self.upper, dx, self.shape)
+
+
+@dataclass(frozen=True, eq=False)
+class PointSet:
+    """Particles read from a file (``load_points``), as they are: a fluid region, or a wall that
+    has no surface (no mirror images, and the leakage count cannot see through it). As a fluid
+    region each particle owns a cell of ``spacing`` about it (the region's bounds)."""
+
+    points: np.ndarray
+    spacing: float = 0.0
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        return self.points.min(axis=0) - 0.5 * self.spacing, self.points.max(axis=0) + 0.5 * self.spacing
+
+    def fill(self, dx: float) -> np.ndarray:
+        return np.array(self.points)
+
+    def particles(self, spacing: float, layers: int, first_row: str) -> np.ndarray:
+        return np.array(self.points)
+
+    def mirror(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        raise ValueError("a wall of imported points has no surface to mirror its particles across")
+
+    def behind(self, points: np.ndarray, thickness: float) -> np.ndarray:
+        return np.zeros(len(points), dtype=bool)
+
+    def encloses(self, points: np.ndarray) -> None:
+        return None
+
+    def translated(self, shift: np.ndarray) -> PointSet:
+        return PointSet(self.points + shift, self.spacing)
+
     def sites(self, dx: float, layers: int) -> float:
-        """An upper bound: the whole box."""
-        return float(np.prod((self.upper - self.lower) / dx + 1))
+        return float(len(self.points))
 
 
 @dataclass(frozen=True)
@@ -430,3 +792,107 @@ class PlaneWall:
     def sites(self, dx: float, layers: int) -> float:
         area = np.cross(self.edges[0], self.edges[1])
         return float(np.sqrt(area @ area) / dx**2 * layers + 1)
+
+
+MAX_GEOMETRY_BYTES = 256 << 20
+"""A mesh or point file larger than this (256 MiB: 10 million 3D points in .npy, the default
+``scene.max_particles``) is refused unread."""
+SURFACE_SUFFIXES = (".stl", ".obj", ".ply", ".off")
+"""Mesh formats ``load_surface`` reads (trimesh's own parsers, no external resources)."""
+POINT_SUFFIXES = (".csv", ".npy")
+
+
+class GeometryFileError(ValueError):
+    """A mesh or point file that cannot be used: missing, too large, unreadable, not a closed
+    surface, of the wrong shape, or its optional dependency not installed."""
+
+
+def _regular_file(path: str, suffixes: tuple[str, ...]) -> tuple[str, int, int]:
+    """(path, modification time, size) of a regular file of one of the ``suffixes``: a device
+    or a pipe (/dev/zero) would never end, and the time and size key the caches below."""
+    file = Path(path)
+    if file.suffix.lower() not in suffixes:
+        raise GeometryFileError(f"{path}: not a {', '.join(suffixes)} file")
+    try:
+        stat = file.stat() if file.is_file() else None
+    except (OSError, ValueError) as exc:  # a name too long, a NUL byte in it
+        raise GeometryFileError(f"{path}: cannot read it ({exc})") from None
+    if stat is None:
+        raise GeometryFileError(f"{path}: {'not a regular file' if file.exists() else 'no such file'}")
+    if stat.st_size > MAX_GEOMETRY_BYTES:
+        raise GeometryFileError(f"{path}: larger than {MAX_GEOMETRY_BYTES >> 20} MiB; refused unread")
+    return str(file), stat.st_mtime_ns, stat.st_size
+
+
+def load_surface(path: str) -> trimesh.Trimesh:
+    """The closed, consistently wound triangle mesh in a file (metres), its normals outward; read
+    once per process (the same object each call: do not change it), with trimesh, and rtree for
+    its nearest-point queries (``pip install 'sphfw[stl]'``)."""
+    return _read_surface(*_regular_file(path, SURFACE_SUFFIXES))
+
+
+@functools.lru_cache(maxsize=8)
+def _read_surface(path: str, mtime: int, size: int) -> trimesh.Trimesh:
+    try:
+        import rtree  # noqa: F401  (trimesh's nearest-point queries need it)
+        import trimesh
+    except ImportError as exc:
+        raise GeometryFileError(f"{path}: reading a mesh needs trimesh and rtree ({exc}); "
+                                "pip install 'sphfw[stl]'") from None
+    try:
+        mesh = trimesh.load(path, force="mesh")
+    except Exception as exc:  # noqa: BLE001  (trimesh's parsers raise many kinds)
+        raise GeometryFileError(f"{path}: cannot read a mesh from it ({type(exc).__name__}: {exc})") from None
+    if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
+        raise GeometryFileError(f"{path}: holds no triangles")
+    if not mesh.is_watertight:
+        edges = len(trimesh.grouping.group_rows(mesh.edges_sorted, require_count=1))
+        raise GeometryFileError(f"{path}: not a closed surface ({edges} edges bound a single triangle); "
+                                "a solid or a fluid region needs a watertight mesh")
+    if not mesh.is_winding_consistent:
+        raise GeometryFileError(f"{path}: its triangles' windings disagree (some face inwards, some outwards)")
+    if mesh.volume < 0.0:
+        mesh.invert()  # normals inwards: the mirror's normal on the surface must point out
+    return mesh
+
+
+def load_points(path: str) -> np.ndarray:
+    """Particle positions (N, D) from a .npy array or a CSV file with a header naming its
+    coordinate columns x[, y[, z]] (other columns are ignored); read once per process."""
+    return _read_points(*_regular_file(path, POINT_SUFFIXES))
+
+
+@functools.lru_cache(maxsize=8)
+def _read_points(path: str, mtime: int, size: int) -> np.ndarray:
+    try:
+        if path.lower().endswith(".npy"):
+            points = np.load(path, allow_pickle=False)
+        else:
+            points = _read_csv(path)
+    except GeometryFileError:
+        raise
+    except (OSError, ValueError, EOFError) as exc:  # EOFError: a truncated .npy
+        raise GeometryFileError(f"{path}: cannot read points from it ({exc})") from None
+    if points.ndim != 2 or not 1 <= points.shape[1] <= 3 or points.dtype.kind not in "fiu":
+        raise GeometryFileError(f"{path}: needs an array of numbers of shape (N, D), D = 1, 2 or 3; "
+                                f"has {points.dtype} {points.shape}")
+    if len(points) == 0:
+        raise GeometryFileError(f"{path}: holds no points")
+    points = np.ascontiguousarray(points, dtype=float)
+    if not np.isfinite(points).all():
+        raise GeometryFileError(f"{path}: holds non-finite coordinates")
+    points.setflags(write=False)  # one cached array serves every caller
+    return points
+
+
+def _read_csv(path: str) -> np.ndarray:
+    """The x[, y[, z]] columns of a CSV file, named in its header (quotes and case ignored)."""
+    with open(path, encoding="utf-8") as fh:
+        names = [name.strip().strip('"').strip("'").strip().lower() for name in fh.readline().split(",")]
+    axes = [axis for axis in "xyz" if axis in names]
+    if axes != list("xyz"[:len(axes)]) or not axes:
+        raise GeometryFileError(f"{path}: its header line must name the coordinate columns x, y (2D) and z "
+                                f"(3D); it names {names}")
+    with warnings.catch_warnings():  # a file of a header only: no points, said by the caller
+        warnings.simplefilter("ignore", UserWarning)
+        return np.loadtxt(path, delimiter=",", skiprows=1, usecols=[names.index(a) for a in axes], ndmin=2)

@@ -10,7 +10,7 @@ import numpy as np
 
 from . import geometry
 from .assembly import CompiledScheme, PassPlan, load_scheme, scheme_fields
-from .config import Box, Motion, ResolvedConfig, Scene
+from .config import Motion, ResolvedConfig, Scene
 from .errors import ConfigError, InstabilityError
 from .health import Health
 from .neighbours import (
@@ -58,7 +58,7 @@ def scene_context(cfg: ResolvedConfig) -> SceneContext:
     gravity = tuple(float(g) for g in (scene.gravity or [0.0] * dim))
     g_norm = float(np.linalg.norm(gravity))
     axis = int(np.argmax(np.abs(gravity))) if g_norm > 0 else dim - 1
-    height = max(b.box.upper[axis] - b.box.lower[axis] for b in scene.fluid)
+    height = max(upper[axis] - lower[axis] for lower, upper in (r.bounds() for r in scene.fluid_regions()))
     h = kernel.h_factor * scene.dx
     materials = block_materials(scene)
     densities = (scene.rho0, *(m.rho0 for m in scene.materials.values()))
@@ -90,13 +90,14 @@ def periodic_lengths(cfg: ResolvedConfig) -> tuple[float, ...]:
 
 
 def _expected_particles(cfg: ResolvedConfig) -> float:
-    """Lattice sites in the fluid boxes and the walls' outer boxes, before generating them."""
+    """Lattice sites in the fluid blocks' bounds and the walls' outer boxes, before generating them."""
     scene = cfg.scene
 
-    def sites(lower: list[float], upper: list[float]) -> float:
-        return float(np.prod([(u - lo) / scene.dx for lo, u in zip(lower, upper)]))
+    def sites(lower: np.ndarray, upper: np.ndarray) -> float:
+        return float(np.prod((upper - lower) / scene.dx))
 
-    fluid = sum(sites(b.box.lower, b.box.upper) * (scene.dx / (b.dx or scene.dx)) ** scene.dimension for b in scene.fluid)
+    fluid = sum(sites(*r.bounds()) * (scene.dx / (b.dx or scene.dx)) ** scene.dimension
+                for r, b in zip(scene.fluid_regions(), scene.fluid))
     walls = sum(t.shape().sites(scene.dx, t.layers) for t in scene.walls)
     return fluid + walls
 
@@ -112,13 +113,15 @@ def build_particles(cfg: ResolvedConfig, ctx: SceneContext) -> dict[str, np.ndar
             f"scene.max_particles = {scene.max_particles}"
         )
     empty = np.zeros((0, dim))
-    blocks = [geometry.filled_box(b.box.lower, b.box.upper, b.dx or scene.dx, b.shape) for b in scene.fluid]
+    solids = [shape for shape in (t.shape() for t in scene.walls) if isinstance(shape, geometry.SolidBody)]
+    blocks = [outside_solids(r.fill(b.dx or scene.dx), solids) for r, b in zip(scene.fluid_regions(), scene.fluid)]
     fluid = np.concatenate(blocks or [empty])
     tanks = [wall_points(cfg, k) for k in range(len(scene.walls))]
     walls = np.concatenate(tanks or [empty])
     for k, points in enumerate(blocks):
         if len(points) == 0:
-            raise ConfigError(f"{cfg.source}: scene.fluid.{k}: the box holds no particle at dx = {scene.fluid[k].dx or scene.dx}")
+            raise ConfigError(f"{cfg.source}: scene.fluid.{k}: the region holds no particle at dx = "
+                              f"{scene.fluid[k].dx or scene.dx}")
     _check_fluid_placement(cfg, fluid)
     _warn_thin_walls(cfg, ctx)
     _check_domain(cfg, ctx, np.concatenate([fluid, walls]))
@@ -139,7 +142,7 @@ def build_particles(cfg: ResolvedConfig, ctx: SceneContext) -> dict[str, np.ndar
     fields[WALL_ENTRY] = np.concatenate([np.full(len(fluid), -1), *(np.full(len(t), k) for k, t in enumerate(tanks))])
     _set_wall_velocities(cfg, fields)
     if MIRROR_FIELD in fields:
-        mirrors = [t.shape().mirror(points) for points, t in zip(tanks, scene.walls)]
+        mirrors = [wall_mirror(cfg, k, points) for k, points in enumerate(tanks)]
         fields[MIRROR_FIELD][len(fluid):] = np.concatenate([images for images, _ in mirrors] or [empty])
         fields[MIRROR_MAP_FIELD][len(fluid):] = np.concatenate([maps for _, maps in mirrors] or [np.zeros((0, dim, dim))])
     initial, eos = cfg.plugins["initial_condition"], cfg.plugins["eos"]
@@ -176,9 +179,19 @@ def wall_points(cfg: ResolvedConfig, k: int) -> np.ndarray:
     try:
         return tank.shape().particles(spacing, layers, layout.first_row)
     except ValueError as exc:  # rows on a box's surface need whole spacings
-        key = "obstacle" if tank.obstacle is not None else "inner"
-        raise ConfigError(f"{cfg.source}: scene.walls.{k}.{key}: {exc} (scene.dx / {layout.spacing_ratio:g}) the "
-                          f"boundary plugin lays its particles at") from None
+        raise ConfigError(f"{cfg.source}: scene.walls.{k}.{tank.kind()}: {exc} (scene.dx / {layout.spacing_ratio:g}) "
+                          f"the boundary plugin lays its particles at") from None
+
+
+def wall_mirror(cfg: ResolvedConfig, k: int, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The mirror images and maps of the particles of ``scene.walls.<k>``, for a boundary plugin
+    that reflects the fluid across the walls."""
+    tank = cfg.scene.walls[k]
+    try:
+        return tank.shape().mirror(points)
+    except ValueError as exc:  # a wall of imported points
+        raise ConfigError(f"{cfg.source}: scene.walls.{k}.{tank.kind()}: {exc}, which the boundary plugin "
+                          f"{cfg.data['physics']['boundary']['name']} needs (dynamic_particles does not)") from None
 
 
 def _set_block_states(cfg: ResolvedConfig, ctx: SceneContext, fields: dict[str, np.ndarray], sizes: list[int]) -> None:
@@ -292,13 +305,24 @@ def _warn_thin_walls(cfg: ResolvedConfig, ctx: SceneContext) -> None:
                         tank.layers * cfg.scene.dx, support, int(support / cfg.scene.dx + 1e-9))
 
 
+def outside_solids(points: np.ndarray, solids: list[geometry.SolidBody]) -> np.ndarray:
+    """The fluid sites outside every solid wall: a solid in the water (an obstacle, a pile, a
+    breakwater) displaces the fluid a block would put where it stands, as a body placed in a
+    filled tank does."""
+    inside = np.zeros(len(points), dtype=bool)
+    for solid in solids:
+        inside |= solid.inside(points)
+    return np.ascontiguousarray(points[~inside])
+
+
 def _check_fluid_placement(cfg: ResolvedConfig, fluid: np.ndarray) -> None:
-    """Fluid boxes must not overlap (particles would coincide) nor reach outside the walls."""
-    blocks = cfg.scene.fluid
-    for a in range(len(blocks)):
-        for b in range(a + 1, len(blocks)):
-            lo = np.maximum(blocks[a].box.lower, blocks[b].box.lower)
-            hi = np.minimum(blocks[a].box.upper, blocks[b].box.upper)
+    """Fluid blocks' bounds must not overlap (particles would coincide), nor the fluid reach
+    outside the walls or behind one (solids have displaced it already)."""
+    bounds = [r.bounds() for r in cfg.scene.fluid_regions()]
+    for a in range(len(bounds)):
+        for b in range(a + 1, len(bounds)):
+            lo = np.maximum(bounds[a][0], bounds[b][0])
+            hi = np.minimum(bounds[a][1], bounds[b][1])
             if np.all(hi > lo):
                 raise ConfigError(f"{cfg.source}: scene.fluid.{a} and scene.fluid.{b} overlap")
     boxes = [t.shape() for t in cfg.scene.walls if t.inner is not None]
@@ -355,15 +379,15 @@ def fluid_surface(cfg: ResolvedConfig, up: np.ndarray, x: np.ndarray, reach: flo
     blocks; -inf (dry) for a point farther than that from every block (the floor and far wall of
     a dam break, which no fluid reaches at t = 0). With gravity along no axis, the highest top of
     all blocks."""
-    blocks = cfg.scene.fluid
-    tops = np.array([max(np.array(b.box.lower) @ up, np.array(b.box.upper) @ up) for b in blocks])
+    bounds = [r.bounds() for r in cfg.scene.fluid_regions()]
+    tops = np.array([max(lower @ up, upper @ up) for lower, upper in bounds])
     vertical = np.flatnonzero(np.isclose(np.abs(up), 1.0))
     if len(vertical) != 1:
         return np.full(len(x), tops.max())
     across = [axis for axis in range(x.shape[1]) if axis != vertical[0]]
-    gap = np.zeros((len(blocks), len(x)))  # horizontal distance from each point to each block
-    for k, b in enumerate(blocks):
-        lower, upper = np.array(b.box.lower)[across], np.array(b.box.upper)[across]
+    gap = np.zeros((len(bounds), len(x)))  # horizontal distance from each point to each block
+    for k, (lower, upper) in enumerate(bounds):
+        lower, upper = lower[across], upper[across]
         outside = np.maximum(lower - x[:, across], 0.0) + np.maximum(x[:, across] - upper, 0.0)
         gap[k] = np.sqrt((outside**2).sum(axis=1))
     closest = gap.min(axis=0)
@@ -385,9 +409,9 @@ def hydrostatic_density(cfg: ResolvedConfig, ctx: SceneContext, x: np.ndarray, m
     assert isinstance(kernel, KernelPlugin)
     depth = np.maximum(fluid_surface(cfg, up, x, kernel.support * ctx.h) - x @ up, 0.0)
     weight = ctx.rho0 * depth
-    for block, k in zip(cfg.scene.fluid, ctx.block_materials):
+    for region, k in zip(cfg.scene.fluid_regions(), ctx.block_materials):
         if k > 0:
-            weight += (ctx.material_densities[k] - ctx.rho0) * layer_above(block.box, up, x)
+            weight += (ctx.material_densities[k] - ctx.rho0) * layer_above(*region.bounds(), up, x)
     pressure = np.linalg.norm(g) * weight
     eos = cfg.plugins["eos"]
     assert isinstance(eos, EOSPlugin)
@@ -398,11 +422,11 @@ def hydrostatic_density(cfg: ResolvedConfig, ctx: SceneContext, x: np.ndarray, m
     return rho
 
 
-def layer_above(box: Box, up: np.ndarray, x: np.ndarray) -> np.ndarray:
-    """How much of the box's height lies above each point, for the points under it (0 beside it)."""
+def layer_above(lower: np.ndarray, upper: np.ndarray, up: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """How much of the box [lower, upper]'s height lies above each point, for the points under it
+    (0 beside it)."""
     vertical = int(np.argmax(np.abs(up)))
     across = [axis for axis in range(x.shape[1]) if axis != vertical]
-    lower, upper = np.asarray(box.lower), np.asarray(box.upper)
     under = np.all((x[:, across] >= lower[across]) & (x[:, across] <= upper[across]), axis=1)
     sign = np.sign(up[vertical])  # heights along the axis closest to "up"
     bottom, top = sorted((lower[vertical] * sign, upper[vertical] * sign))

@@ -142,7 +142,7 @@ def test_the_shock_tube_metric_is_the_mean_error_over_the_window_scaled_by_the_l
     assert metric(0.01, "velocity") == pytest.approx(2.0 * 0.01 / 0.8, rel=0.02)
     assert metric(0.01, "pressure") == pytest.approx((1.0 - 0.1) * 0.01 / 0.8, rel=0.02)
     tank = sphfw.load_config(CONFIGS / "hydrostatic_tank_2d.yaml", ["scene.dx=0.1"])
-    with pytest.raises(ConfigError, match="two adjacent fluid blocks"):
+    with pytest.raises(ConfigError, match="two adjacent fluid boxes"):
         measure("shock_tube_l1", StandIn([snapshot(t, x, rho=rho, v=u[:, None], p=p)]), tank)
 
 

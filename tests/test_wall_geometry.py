@@ -233,8 +233,12 @@ def test_a_dam_break_flows_over_an_obstacle_without_entering_it(tmp_path, bounda
     assert x[:, 0].max() > 1.0  # the fluid got past the obstacle
 
 
-def test_fluid_inside_an_obstacle_is_refused() -> None:
+def test_an_obstacle_in_the_column_displaces_its_fluid() -> None:
+    # the obstacle moved under the column: the column's sites inside it are left out
     data = dam_break_on_an_obstacle("dynamic_particles")
+    column = simulation(data).state.fields
     data["scene"]["walls"][1]["obstacle"] = {"lower": [0.3, 0.0], "upper": [0.5, 0.2]}
-    with pytest.raises(ConfigError, match=r"scene.walls.1: 8 fluid particles lie in the wall"):
-        simulation(data)
+    f = simulation(data).state.fields
+    fluid = f["x"][f["kind"] == FLUID]
+    assert (column["kind"] == FLUID).sum() - len(fluid) == 8  # their 0.1 x 0.2 m overlap: 2 x 4 sites at dx
+    assert not np.any(np.all((fluid > [0.3, 0.0]) & (fluid < [0.5, 0.2]), axis=1))

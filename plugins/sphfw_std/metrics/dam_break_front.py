@@ -36,9 +36,10 @@ class DamBreakFront(MetricPlugin):
 
     def measure(self, run: Any, cfg: Any) -> float:
         scene = cfg.scene
-        if scene.gravity is None or scene.dimension < 2:
-            raise ConfigError("metric dam_break_front: needs a 2D or 3D scene with gravity")
         box = scene.fluid[0].box
+        if scene.gravity is None or scene.dimension < 2 or box is None:
+            raise ConfigError("metric dam_break_front: needs a 2D or 3D scene with gravity and a box of fluid first "
+                              "in scene.fluid (the column)")
         width, g = box.upper[0] - box.lower[0], float(np.linalg.norm(scene.gravity))
         times, fronts = [], []
         for index in range(len(run.snapshot_files)):
