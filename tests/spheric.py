@@ -1,6 +1,6 @@
 """SPHERIC Test 2 (Kleefsman et al. 2005, J. Comput. Phys. 206, 363): the measured pressure at
 the obstacle's probes, and the time of first impact. Used by docs/scripts/spheric_test2_report.py
-(and by the coarse CI test the 3D issue still lacks)."""
+and tests/test_spheric_test2.py."""
 from __future__ import annotations
 
 import math
@@ -23,20 +23,18 @@ the same time to within that."""
 def kleefsman(probe: str) -> tuple[np.ndarray, np.ndarray]:
     """(t (s), p (Pa)) of probe ``P1`` or ``P3``: the digitised data scaled as PySPH plots it,
     T = t sqrt(g / H) and p / (rho g H) (its header), converted back."""
-    path = DATA / f"kleefsman_2005_spheric2_pressure_{probe}.csv"
-    rows = [line for line in path.read_text(encoding="utf-8").splitlines() if line and not line.startswith("#")]
-    table = np.array([[float(v) for v in row.split(",")] for row in rows[1:]])
-    return table[:, 0] / math.sqrt(GRAVITY / DEPTH), table[:, 1] * RHO0 * GRAVITY * DEPTH
+    T, p = np.loadtxt(DATA / f"kleefsman_2005_spheric2_pressure_{probe}.csv", delimiter=",", skiprows=3, unpack=True)
+    return T / math.sqrt(GRAVITY / DEPTH), p * RHO0 * GRAVITY * DEPTH
 
 
 def first_impact(t: np.ndarray, p: np.ndarray) -> float:
     """The first time p exceeds IMPACT_LEVEL rho g H, linearly interpolated between samples (nan
-    if it never does)."""
+    if it never does; the sample itself where the one before is NaN, a probe with no fluid in reach)."""
     level = IMPACT_LEVEL * RHO0 * GRAVITY * DEPTH
     above = np.flatnonzero(p > level)
     if not len(above):
         return math.nan
     k = int(above[0])
-    if k == 0:
-        return float(t[0])
+    if k == 0 or not np.isfinite(p[k - 1]):
+        return float(t[k])
     return float(t[k - 1] + (level - p[k - 1]) / (p[k] - p[k - 1]) * (t[k] - t[k - 1]))
