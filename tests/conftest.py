@@ -29,15 +29,17 @@ def load_yaml(path: Path) -> dict[str, Any]:
     return yaml.safe_load(path.read_text())
 
 
-def small_tank(dx: float = 0.1, depth: float = 0.6, width: float = 0.6, **physics: Any) -> dict[str, Any]:
-    """A coarse 2D hydrostatic tank config as a dict (physics sections as given)."""
+def small_tank(dx: float = 0.1, depth: float = 0.6, width: float = 0.6, dimension: int = 2, **physics: Any) -> dict[str, Any]:
+    """A coarse hydrostatic tank config as a dict (physics sections as given): 2D by default, or
+    in 3D a square tank of side ``width`` with gravity along z."""
+    across = [width] * (dimension - 1)
     return {
         "scene": {
-            "dimension": 2,
+            "dimension": dimension,
             "dx": dx,
-            "gravity": [0.0, -9.81],
-            "fluid": [{"box": {"lower": [0.0, 0.0], "upper": [width, depth]}}],
-            "walls": [{"inner": {"lower": [0.0, 0.0], "upper": [width, depth * 1.5]}, "layers": 3}],
+            "gravity": [0.0] * (dimension - 1) + [-9.81],
+            "fluid": [{"box": {"lower": [0.0] * dimension, "upper": [*across, depth]}}],
+            "walls": [{"inner": {"lower": [0.0] * dimension, "upper": [*across, depth * 1.5]}, "layers": 3}],
         },
         "physics": copy.deepcopy(physics),
         # the property tests built on this tank give its particles random velocities up to the

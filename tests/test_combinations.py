@@ -3,7 +3,8 @@
 PySDM-style: parametrised over every registered choice of every slot, so a new plugin is
 tested with the others the moment it is installed. The full product has grown past what CI
 can afford, so the rows are a pairwise-covering sample: every choice of each slot meets every
-choice of every other slot at least once.
+choice of every other slot at least once. The dimension is one more slot, so every plugin runs
+in 2D and in 3D, each time with other plugins.
 """
 from __future__ import annotations
 
@@ -28,12 +29,13 @@ compiles a scheme)."""
 
 CHOICES = {slot: REG.names(slot) for slot in SLOTS}
 CHOICES["eos"] = [name for name in CHOICES["eos"] if runs_a_water_tank(name)]
+CHOICES["dimension"] = ["2", "3"]
 ROWS = pairwise(CHOICES)
 
 
 def test_rows_cover_every_pair_of_choices() -> None:
-    covered = set().union(*(slot_pairs(row, list(SLOTS)) for row in ROWS))
-    for a, b in itertools.combinations(SLOTS, 2):
+    covered = set().union(*(slot_pairs(row, list(CHOICES)) for row in ROWS))
+    for a, b in itertools.combinations(CHOICES, 2):
         for va, vb in itertools.product(CHOICES[a], CHOICES[b]):
             assert ((a, va), (b, vb)) in covered
     assert len(ROWS) < np.prod([len(c) for c in CHOICES.values()]) / 10
@@ -45,14 +47,17 @@ def eos_without_tension(name: str) -> dict:
     return {"name": name, **({"pressure_floor": 0.0} if floor else {})}
 
 
-@pytest.mark.parametrize(",".join(SLOTS), [tuple(row.values()) for row in ROWS])
+@pytest.mark.parametrize(",".join(CHOICES), [tuple(row.values()) for row in ROWS])
 def test_combination_runs_the_tank_without_nan(kernel: str, density: str, smoothing_length: str, eos: str,
                                                viscosity: str, boundary: str, kernel_correction: str,
-                                               neighbour_search: str, request) -> None:  # type: ignore[no-untyped-def]
+                                               neighbour_search: str, dimension: str, request) -> None:  # type: ignore[no-untyped-def]
     # A free surface cannot hold tension. Summation density under-counts there (the kernel is
     # truncated), and without a floor the tension (up to -B for Tait) tears the surface and pulls
     # it into dynamic walls within 40 steps (measured); with it, 1000 steps stay calm.
-    data = small_tank(dx=0.05, depth=0.5, width=0.5, kernel=kernel, density=density,
+    # In 3D a smaller tank for half the steps: its walls, thicker than the widest kernel's
+    # support, hold most of the particles, and the 0.5 m tank took 17-221 s a row (measured, the cores shared)
+    size = {"depth": 0.5, "width": 0.5} if dimension == "2" else {"depth": 0.3, "width": 0.3}
+    data = small_tank(dx=0.05, **size, dimension=int(dimension), kernel=kernel, density=density,
                       smoothing_length=smoothing_length, eos=eos_without_tension(eos),
                       viscosity=viscosity, boundary=boundary, kernel_correction=kernel_correction,
                       neighbour_search=neighbour_search)
@@ -73,12 +78,12 @@ def test_combination_runs_the_tank_without_nan(kernel: str, density: str, smooth
         # 0.10 m below the floor); with continuity density, or with monaghan_artificial, none
         # left the tank (measured)
         request.applymarker(pytest.mark.xfail(strict=True, reason="summation density next to Monaghan-Kajtar walls"))
-    sim = run_steps(simulation(data), 200)
+    sim = run_steps(simulation(data), 200 if dimension == "2" else 100)
     f = sim.state.fields
     for name in ("x", "v", "rho", "p", "h"):
         assert np.all(np.isfinite(f[name])), name
     fluid = f["kind"] == FLUID
     x = f["x"][fluid]
     # Wall particles sit from dx/2 outside the walls' inner surface; fluid must stay inside it.
-    assert x[:, 0].min() > 0.0 and x[:, 0].max() < 0.5 and x[:, 1].min() > 0.0
+    assert np.all(x[:, :-1] > 0.0) and np.all(x[:, :-1] < size["width"]) and x[:, -1].min() > 0.0
     assert sim.state.time > 0.0
