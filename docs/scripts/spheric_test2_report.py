@@ -5,8 +5,8 @@ Runs ``configs/dam_break_3d_obstacle.yaml`` (or reads a finished run folder give
 ``--set`` overrides as ``sphfw run``), then prints for each probe the time of first impact (the
 first time the pressure exceeds 0.2 rho g H, ``tests/spheric.py``), the peak pressure within
 0.1 s after it and the time of the peak, for the run and the experiment, and plots both probes
-against the measurements. At the shipped dx = 0.02 m (179,696 particles) to t = 1.2 s it took
-32.5 minutes of stepping on 2 cores.
+against the measurements. At the shipped dx = 0.025 m (104,326 particles) to t = 1.2 s it took
+23.6 minutes of stepping on 2 cores.
 
     python docs/scripts/spheric_test2_report.py
     python docs/scripts/spheric_test2_report.py --run runs/spheric_test2
