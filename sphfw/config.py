@@ -235,6 +235,12 @@ class Tank(Strict):
         description="box: sides without a wall (default [top]); obstacle: faces without a wall (default none; e.g. "
                     "the bottom of one standing on a floor); cylinder: end caps without a wall (default none; the "
                     "sides along its axis)")
+    velocity: list[float] | None = Field(
+        None, json_schema_extra={"unit": "m/s"},
+        description="velocity of the wall (m/s), e.g. a lid or a moving plate: its particles carry it "
+        "into the pair terms (no-slip viscosity) but keep their positions; default at rest"
+    )
+    motion: Motion | None = Field(None, description="a prescribed motion: the wall moves (a piston); default fixed")
 
     def kind(self) -> str:
         """The geometry key given (the first, if a config gives several: validation refuses it)."""
@@ -260,13 +266,6 @@ class Tank(Strict):
         if self.plane is not None:
             return geometry.PlaneWall(np.asarray(self.plane.corner, dtype=float), np.asarray(self.plane.edges, dtype=float))
         return geometry.PolylineWall(np.asarray(self.polyline, dtype=float), self.side or "right")
-
-    velocity: list[float] | None = Field(
-        None, json_schema_extra={"unit": "m/s"},
-        description="velocity of the wall (m/s), e.g. a lid or a moving plate: its particles carry it "
-        "into the pair terms (no-slip viscosity) but keep their positions; default at rest"
-    )
-    motion: Motion | None = Field(None, description="a prescribed motion: the wall moves (a piston); default fixed")
 
 
 class Domain(Strict):

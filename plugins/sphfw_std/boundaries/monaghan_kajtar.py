@@ -12,8 +12,9 @@ the default here); the force depends on the wall particles' positions only, so a
 polygonal boundary made of particles works. K is of the order of the largest squared speed:
 Monaghan & Kajtar take K = g D with D the fluid depth (the default, or c0^2 / 200, the same for
 c0 = 10 sqrt(2 g D), without gravity). Wall particles take no part in density sums, pressure or
-viscosity (free slip). sphfw lays the row on each closed side of ``scene.walls.<k>.inner`` (the
-sides must hold whole multiples of dx / beta); ``layers`` is ignored.
+viscosity (free slip). sphfw lays the row on each closed side of ``scene.walls.<k>.inner`` or of
+an ``obstacle`` (the sides must hold whole multiples of dx / beta), and within dx / beta below the
+surface of a sphere, cylinder or mesh, where no lattice row lies on it; ``layers`` is ignored.
 
 Not hydrostatically accurate next to a wall: the fluid there sees a truncated kernel and the wall
 supplies no pressure, only this force, which also holds the fluid about one dx off the wall. In
