@@ -76,17 +76,24 @@ CFL_LIMITS = {
     # every integrator with the shipped viscosity, and without any viscosity the default
     # integrator and forward Euler, which amplifies an undamped oscillation at every step size
     # (|1 + i omega dt| > 1) and so has no stable Courant number at all.
-    ("euler", SHIPPED): (0.15, 0.2),
-    ("leapfrog", SHIPPED): (0.6, 0.7),
-    ("predictor_corrector", SHIPPED): (0.9, 1.0),
+    # Four limits sit on a knife-edge that the processor moves: on this project's second machine
+    # (an AMD EPYC, where numba's code rounds differently) euler failed at 0.15, leapfrog ran at
+    # 0.7, predictor_corrector at 1.0 and symplectic at 1.2, each limit one step of the map away
+    # (measured: euler stable at 0.1, unstable at 0.2; leapfrog unstable at 0.8; predictor-
+    # corrector at 1.2; symplectic at 1.4). Those four check the bracket both machines agree on.
+    ("euler", SHIPPED): (0.1, 0.2),
+    ("leapfrog", SHIPPED): (0.6, 0.8),
+    ("predictor_corrector", SHIPPED): (0.9, 1.2),
     ("rk4", SHIPPED): (3.0, 4.0),
-    ("symplectic", SHIPPED): (1.0, 1.2),
+    ("symplectic", SHIPPED): (1.0, 1.4),
     ("tvd_rk3", SHIPPED): (2.0, 2.5),
     ("velocity_verlet", SHIPPED): (1.0, 1.2),
     ("verlet", SHIPPED): (0.7, 0.8),
     ("symplectic", "none"): (0.6, 0.7),
     ("euler", "none"): (None, 0.05),
 }
+MACHINE_DEPENDENT = {("euler", SHIPPED), ("leapfrog", SHIPPED), ("predictor_corrector", SHIPPED), ("symplectic", SHIPPED)}
+"""The limits checked a step either side of the map's (the comment in CFL_LIMITS says why)."""
 
 
 def tank_at(integrator: str, viscosity: str, cfl: float) -> list[str]:
@@ -109,7 +116,13 @@ def test_the_documented_map_is_the_one_checked_here() -> None:
     rows = re.findall(r"^\| (\w+) \| ([\w .=]+?) \| (\S+) \| (\S+)", STABILITY_MAP.read_text(), re.MULTILINE)
     documented = {(name, viscosity): (None if stable == "none" else float(stable), None if first == "none" else float(first))
                   for name, viscosity, stable, first in rows}
-    assert {key: documented.get(key) for key in CFL_LIMITS} == CFL_LIMITS
+    for key, (stable, unstable) in CFL_LIMITS.items():
+        assert key in documented, key
+        mapped_stable, mapped_unstable = documented[key]
+        if key in MACHINE_DEPENDENT:  # the checked bracket holds the map's (see CFL_LIMITS)
+            assert stable <= mapped_stable < mapped_unstable <= unstable, key
+        else:
+            assert (stable, unstable) == (mapped_stable, mapped_unstable), key
 
 
 # ---- vanishing viscosity and low sound speed -----------------------------------------------------
