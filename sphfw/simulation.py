@@ -336,7 +336,10 @@ def _check_fluid_placement(cfg: ResolvedConfig, fluid: np.ndarray) -> None:
                 f"wall's inner box (first at {np.round(fluid[~enclosed][0], 4).tolist()})"
             )
     for k, tank in enumerate(cfg.scene.walls):
-        inside = tank.shape().behind(fluid, tank.layers * cfg.scene.dx)
+        shape = tank.shape()
+        if isinstance(shape, geometry.SolidBody):  # outside_solids has taken its fluid out already
+            continue
+        inside = shape.behind(fluid, tank.layers * cfg.scene.dx)
         if inside.any():
             raise ConfigError(f"{cfg.source}: scene.walls.{k}: {int(inside.sum())} fluid particles lie in the wall "
                               f"(first at {np.round(fluid[inside][0], 4).tolist()})")
