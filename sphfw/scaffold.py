@@ -63,17 +63,17 @@ def render(family: str, name: str) -> dict[str, str]:
 def check_available(family: str, name: str) -> None:
     """A ConfigError if installing the package would clash: a module of that name is already
     importable (the package would shadow it or be shadowed), or an installed distribution
-    registers a plugin of that name in the family (every command would then stop)."""
+    registers a plugin of that name in the family (a config naming it would then be refused)."""
     spec = importlib.util.find_spec(name)
     if spec is not None and spec.origin not in (None, "namespace"):
         raise ConfigError(f"plugin name {name!r}: a module of that name is already importable ({spec.origin}); "
                           "choose another name")
     from .registry import get_registry
 
-    info = get_registry().plugins.get(family, {}).get(name)
-    if info is not None:
+    registered = get_registry().registrations(family).get(name)
+    if registered:
         raise ConfigError(f"plugin name {name!r}: the {family} plugin of that name is installed already, "
-                          f"from {info.package}; choose another name")
+                          f"from {', '.join(r.package for r in registered)}; choose another name")
 
 
 def new_plugin(family: str, name: str, parent: Path) -> tuple[Path, list[str]]:

@@ -74,3 +74,74 @@ def test_without_the_package_the_name_is_unknown(tmp_path: Path) -> None:
     proc = subprocess.run([sys.executable, "-m", "sphfw", "validate", str(path)], capture_output=True, text=True,
                           check=False)
     assert proc.returncode == 2 and f"unknown kernel plugin '{KERNEL}'" in proc.stderr
+
+
+def fake_distribution(site: Path, name: str, entry_points: str, modules: dict[str, str]) -> None:
+    """Install by hand (a .dist-info folder and its modules) a distribution ``name`` whose
+    ``entry_points.txt`` is ``entry_points``."""
+    info = site / f"{name.replace('-', '_')}-1.0.dist-info"
+    info.mkdir(parents=True)
+    (info / "METADATA").write_text(f"Metadata-Version: 2.1\nName: {name}\nVersion: 1.0\n")
+    (info / "entry_points.txt").write_text(entry_points)
+    for module, source in modules.items():
+        (site / f"{module}.py").write_text(source)
+
+
+BLOB = '''from sphfw.plugin import KernelPlugin
+
+
+class Blob(KernelPlugin):
+    """A kernel two distributions register under one name."""
+'''
+
+
+@pytest.fixture(scope="module")
+def clashing_site(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """Third-party distributions that register kernel ``blob`` twice (fake-a and fake-b) and an
+    eos ``shattered`` whose module fails to import (fake-broken)."""
+    site = tmp_path_factory.mktemp("clashing")
+    fake_distribution(site, "fake-a", "[sphfw.kernel]\nblob = fake_a:Blob\n", {"fake_a": BLOB})
+    fake_distribution(site, "fake-b", "[sphfw.kernel]\nblob = fake_b:Blob\n", {"fake_b": BLOB})
+    fake_distribution(site, "fake-broken", "[sphfw.eos]\nshattered = fake_broken:Shattered\n",
+                      {"fake_broken": "raise ImportError('fake_broken needs libshatter, which is not installed')\n"})
+    return site
+
+
+def validate(site: Path, tmp_path: Path, **physics: object) -> subprocess.CompletedProcess[str]:
+    path = tmp_path / "scene.yaml"
+    path.write_text(yaml.safe_dump(small_tank(**physics)))
+    return sphfw(site, "validate", str(path))
+
+
+def test_other_configs_ignore_a_duplicate_or_broken_plugin(clashing_site: Path, tmp_path: Path) -> None:
+    """Other names of the same families (default kernel and eos) work, without a word about them."""
+    proc = validate(clashing_site, tmp_path, eos={"name": "linear"})
+    assert proc.returncode == 0, proc.stderr
+    assert "blob" not in proc.stderr and "shattered" not in proc.stderr, proc.stderr
+
+
+def test_a_config_naming_a_duplicate_is_refused_naming_both_distributions(clashing_site: Path, tmp_path: Path) -> None:
+    proc = validate(clashing_site, tmp_path, kernel="blob")
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr
+    assert "physics.kernel.name: kernel plugin 'blob' is registered twice: by fake-a (fake_a:Blob) and by " \
+           "fake-b (fake_b:Blob); uninstall one of them" in proc.stderr
+
+
+def test_a_config_naming_a_broken_plugin_is_refused_with_its_import_error(clashing_site: Path, tmp_path: Path) -> None:
+    proc = validate(clashing_site, tmp_path, eos="shattered")
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr
+    assert "physics.eos.name: eos plugin 'shattered' from fake-broken is installed but failed to load: ImportError: " \
+           "fake_broken needs libshatter" in proc.stderr
+
+
+def test_plugins_lists_everything_and_marks_the_broken_and_the_duplicates(clashing_site: Path) -> None:
+    proc = sphfw(clashing_site, "plugins")
+    assert proc.returncode == 0, proc.stderr
+    lines = proc.stdout.splitlines()
+    assert any(line.split()[:1] == ["wendland_c2"] for line in lines) and "eos: equation of state p(rho) or p(rho, e)" in lines
+    assert "broken: eos plugin 'shattered' from fake-broken: ImportError: fake_broken needs libshatter, which is not " \
+           "installed" in lines
+    assert "duplicate: kernel plugin 'blob' is registered by fake-a (fake_a:Blob) and by fake-b (fake_b:Blob); a " \
+           "config naming it is refused until one is uninstalled" in lines

@@ -22,5 +22,5 @@ def _registered_name(family: str, cls: type) -> str:
     """The name a plugin class is registered under (its class name if it is not registered)."""
     from sphfw.registry import get_registry
 
-    found = get_registry().plugins.get(family, {})
-    return next((name for name, info in found.items() if info.cls is cls), cls.__name__)
+    info = get_registry().info_of(family, cls)
+    return info.name if info is not None else cls.__name__
