@@ -41,5 +41,6 @@ nav:
   - Density formulations: density_formulations.md
   - Speed against accuracy: tradeoff.md
   - Stability: stability.md
+  - Reliability: reliability.md
   - Performance: performance.md
   - Benchmarks: benchmarks.md

@@ -25,7 +25,7 @@ physics:
   # 0.49 / 0.90 / 0.55 % (docs/validation.md).
   kernel: {name: quintic_spline, h_factor: 1.0}
   density: summation
-  # h = h0 rho0 / rho in 1D: a constant number of neighbours across the density jump.
+  # h = h_factor m / rho in 1D: a constant number of neighbours across the density jump.
   smoothing_length: benz_density
   eos: {name: ideal_gas, gamma: 1.4}
   energy: thermal

@@ -13,7 +13,16 @@ from __future__ import annotations
 
 __version__ = "0.1.0"
 
-from .api import RunData, open_run, run  # noqa: E402
-from .config import load_config  # noqa: E402
-
 __all__ = ["RunData", "__version__", "load_config", "open_run", "run"]
+
+_LAZY = {"RunData": "api", "open_run": "api", "run": "api", "load_config": "config"}
+"""The API's names and their modules, imported on first use: ``sphfw``'s command line starts
+without numba, numpy or the plugins (a Ctrl-C in its first second then meets its own handler)."""
+
+
+def __getattr__(name: str) -> object:
+    if name in _LAZY:
+        import importlib
+
+        return getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -15,7 +15,7 @@ from typing import Any
 
 import click
 
-from .errors import SphfwError
+from .errors import RUN_LOG_NOTE, SphfwError
 
 
 def _reported(func: Callable[..., Any]) -> Callable[..., Any]:
@@ -28,14 +28,19 @@ def _reported(func: Callable[..., Any]) -> Callable[..., Any]:
         except SphfwError as exc:
             click.echo(f"sphfw: error: {exc}", err=True)
             sys.exit(exc.exit_code)
+        except click.ClickException:
+            raise  # a usage error: the group prints it and exits 2
         except KeyboardInterrupt:
-            click.echo("sphfw: interrupted; finished snapshots are kept", err=True)
+            click.echo("sphfw: interrupted: the snapshots written so far are kept, and the run's last "
+                       "checkpoint if it wrote one", err=True)
             sys.exit(130)
-        except Exception as exc:  # a bug, not bad input: one line here, the traceback in run.log
+        except Exception as exc:  # a bug, not bad input: one line here, the traceback in run.log if a run wrote one
             if os.environ.get("SPHFW_TRACEBACK"):
                 raise
-            click.echo(f"sphfw: internal error: {type(exc).__name__}: {exc} "
-                       "(the run's run.log has the traceback; SPHFW_TRACEBACK=1 prints it)", err=True)
+            logged = [note[len(RUN_LOG_NOTE):] for note in getattr(exc, "__notes__", []) if note.startswith(RUN_LOG_NOTE)]
+            where = f"the traceback is in {logged[0]}; " if logged else ""
+            click.echo(f"sphfw: internal error: {type(exc).__name__}: {exc} ({where}SPHFW_TRACEBACK=1 prints it)",
+                       err=True)
             sys.exit(1)
 
     return wrapper
@@ -64,6 +69,17 @@ def main() -> None:
 overrides_option = click.option(
     "--set", "overrides", multiple=True, metavar="KEY=VALUE", help="override a config value, e.g. --set physics.eos.c0=40"
 )
+max_particles_option = click.option(
+    "--max-particles", type=click.IntRange(min=1), metavar="N",
+    help="the most particles a config may ask for (default $SPHFW_MAX_PARTICLES or 10^7; a config's "
+         "scene.max_particles can lower it, never raise it)")
+
+
+def _limit_particles(max_particles: int | None) -> None:
+    if max_particles is not None:
+        os.environ["SPHFW_MAX_PARTICLES"] = str(max_particles)
+
+
 allow_import_option = click.option(
     "--allow-import", is_flag=True,
     help="let the config name plugins by import path (module:Class), importing that code; only for configs you trust"
@@ -80,9 +96,10 @@ allow_import_option = click.option(
 @click.option("--overwrite", is_flag=True,
               help="replace an earlier run in the output folder (default: it is kept, renamed OUTDIR.previous-N)")
 @allow_import_option
+@max_particles_option
 @_reported
 def run(config: Path, outdir: Path | None, overrides: tuple[str, ...], progress: bool | None,
-        resume: Path | None, overwrite: bool, allow_import: bool) -> None:
+        resume: Path | None, overwrite: bool, allow_import: bool, max_particles: int | None) -> None:
     """Run the scene described by CONFIG.
 
     SIGINT (Ctrl-C) or SIGTERM writes a checkpoint within 20 steps and stops; a second Ctrl-C
@@ -95,6 +112,7 @@ def run(config: Path, outdir: Path | None, overrides: tuple[str, ...], progress:
         raise click.UsageError("--resume OUTDIR continues the run in OUTDIR; leave out -o or give the same folder")
     if resume is not None and overwrite:
         raise click.UsageError("--resume continues the run in OUTDIR; --overwrite would delete it")
+    _limit_particles(max_particles)
     cfg = load_config(config, list(overrides), allow_import)
     result = run_config(cfg, resume or outdir, progress, resume=resume is not None, handle_signals=True,
                         overwrite=overwrite)
@@ -104,6 +122,8 @@ def run(config: Path, outdir: Path | None, overrides: tuple[str, ...], progress:
         f"(set-up and compilation {result.compile_seconds:.1f} s); output in {result.outdir}",
         err=True,
     )
+    if result.health_warnings:  # the run's last line: what it warned about, counted
+        click.echo(f"sphfw: {result.health_warnings}", err=True)
 
 
 @main.command()
@@ -140,11 +160,13 @@ def study(study: Path, outdir: Path | None, workers: int | None, scheduler: str 
 @click.argument("config", type=click.Path(dir_okay=False, path_type=Path))
 @overrides_option
 @allow_import_option
+@max_particles_option
 @_reported
-def validate(config: Path, overrides: tuple[str, ...], allow_import: bool) -> None:
+def validate(config: Path, overrides: tuple[str, ...], allow_import: bool, max_particles: int | None) -> None:
     """Check CONFIG and print it resolved, every default filled in."""
     from .config import load_config
 
+    _limit_particles(max_particles)
     cfg = load_config(config, list(overrides), allow_import)
     text = cfg.to_yaml()
     click.echo(text, nl=not text.endswith("\n"))
@@ -154,13 +176,14 @@ def validate(config: Path, overrides: tuple[str, ...], allow_import: bool) -> No
 @main.command()
 @_reported
 def plugins() -> None:
-    """List every installed plugin with its family, package and parameters."""
+    """List every installed plugin with its family, package and parameters, then those that fail
+    to load and names two distributions register (configs naming those are refused)."""
     from .registry import ALL_FAMILIES, get_registry
 
     registry = get_registry()
     for family, description in ALL_FAMILIES.items():
         click.echo(f"{family}: {description}")
-        for name in registry.names(family):
+        for name in registry.names(family):  # imports the family's plugins: the listing shows their parameters
             info = registry.plugins[family][name]
             fields = info.cls.Parameters.model_fields
             params = ", ".join(
@@ -170,6 +193,10 @@ def plugins() -> None:
             click.echo(f"  {name:<22} [{info.package}] {params}")
     for family, name, package, error in registry.broken:
         click.echo(f"broken: {family} plugin {name!r} from {package}: {error}")
+    for family, name, registrations in registry.duplicates:
+        by = " and by ".join(f"{r.package} ({r.value})" for r in registrations)
+        click.echo(f"duplicate: {family} plugin {name!r} is registered by {by}; a config naming it is refused "
+                   "until one is uninstalled")
 
 
 @main.command()

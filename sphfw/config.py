@@ -9,8 +9,10 @@ from __future__ import annotations
 
 import copy
 import difflib
+import math
 import os
 import re
+import sys
 import types
 import typing
 from dataclasses import dataclass, field
@@ -19,11 +21,12 @@ from typing import Any, Literal
 
 import numpy as np
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+from pydantic import BaseModel, Field, ValidationError, field_validator
 
 from . import geometry
 from .errors import ConfigError
 from .materials import MaterialEnergy, MaterialEOS
+from .models import StrictModel
 from .plugin import AbsorptionPlugin, EnergyPlugin, EOSPlugin, Plugin, WallMotionPlugin
 from .registry import FAMILIES, Registry, get_registry
 
@@ -52,8 +55,8 @@ DEFAULT_PLUGINS: dict[str, str] = {
 Side = Literal["left", "right", "bottom", "top", "back", "front"]
 
 
-class Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+class Strict(StrictModel):
+    pass
 
 
 class Box(Strict):
@@ -276,7 +279,9 @@ class Scene(Strict):
     domain: Domain | None = Field(None, description="bounded or periodic domain; default unbounded")
     max_particles: int = Field(
         10_000_000, ge=1, json_schema_extra={"unit": "1"},
-        description="refuse scenes with more particles than this (a typo in dx must not exhaust memory)"
+        description="refuse scenes with more particles than this (a typo in dx must not exhaust memory); it can "
+                    "lower, never raise, the runner's limit (SPHFW_MAX_PARTICLES or sphfw run --max-particles, "
+                    "default 10^7)"
     )
     hydrostatic_start: bool = Field(
         True,
@@ -367,6 +372,34 @@ class ClumpingCheck(Check):
                             description="smallest pair distance allowed, in dx")
 
 
+class NeighboursCheck(Check):
+    """Smoothing lengths or neighbour counts far outside the start's range: a fluid particle's h
+    above ``h_ratio`` times the largest of the start or below the smallest over ``h_ratio`` (the
+    start's h as the particles' spacing gives it, h_factor (m / rho)^(1/D) with the first
+    evaluation's density: each block's h_factor dx inside it, up to 2^(1/D) times that at a free
+    end; not what a wrong smoothing length made of h in that evaluation); a fluid particle with
+    more than ``neighbour_ratio`` times the start's largest neighbour count, or the fluid's mean
+    count below the start's mean over ``neighbour_ratio``. Such a run computes garbage: its
+    kernel sums average over the whole scene or over nothing (a scene rho0 of 1000 with gas
+    blocks near 0.5 gave h of 2 m, then 30 m, issue 35).
+
+    The defaults leave what a sound run does far inside: a variable h stays below its h_max
+    (by default 4^(1/D) times the start's largest h, ``physics.smoothing_length``) and shrinks
+    by (rho/rho_start)^(1/D), at most 6 for a 1D strong shock at gamma = 1.4, (gamma+1)/(gamma-1);
+    with a constant h the neighbour count grows with the density, 1.5 times at the density
+    check's limit in water, 6 times in that shock (a mean falls only where most of the fluid
+    thins out: splashes and free ends are a few particles). No shipped config comes within a
+    factor 2 of them (docs/validation.md)."""
+
+    action: Action = Field("fail", json_schema_extra={"unit": "-"})
+    h_ratio: float = Field(10.0, gt=1, json_schema_extra={"unit": "1"},
+                           description="how far h may leave the start's fluid range [min h, max h], as a factor")
+    neighbour_ratio: float = Field(
+        10.0, gt=1, json_schema_extra={"unit": "1"},
+        description="largest neighbour count allowed, in multiples of the start's largest; smallest mean count "
+                    "allowed, as the start's mean over this")
+
+
 class HealthSettings(Strict):
     """Checks run on the state after every step (sphfw/health.py); exit code 3 when one fails."""
 
@@ -377,6 +410,7 @@ class HealthSettings(Strict):
     leakage: LeakageCheck = Field(default_factory=LeakageCheck)
     energy: EnergyCheck = Field(default_factory=EnergyCheck)
     clumping: ClumpingCheck = Field(default_factory=ClumpingCheck)
+    neighbours: NeighboursCheck = Field(default_factory=NeighboursCheck)
 
 
 class RunSettings(Strict):
@@ -446,6 +480,14 @@ class OutputSettings(Strict):
                                      description="probes by name, sampled every probe_every into diagnostics.nc")
     probe_every: float | None = Field(None, gt=0, json_schema_extra={"unit": "s"},
                                       description="simulated time between probe samples (s); default output.every")
+    max_snapshots: int = Field(
+        10_000, ge=1, json_schema_extra={"unit": "1"},
+        description="refuse a run whose output.every would write more snapshots than this (each is a file of every "
+                    "particle); raise it to allow more")
+    max_probe_samples: int = Field(
+        1_000_000, ge=1, json_schema_extra={"unit": "1"},
+        description="refuse a run whose probe_every would take more probe samples than this (they are kept in "
+                    "memory until written to diagnostics.nc); raise it to allow more")
 
     @field_validator("dir")
     @classmethod
@@ -487,6 +529,8 @@ class ResolvedConfig:
     """The motion plugin of each moving ``scene.walls`` entry, by its index."""
     absorbers: list[AbsorptionPlugin] = field(default_factory=list)
     """The plugins of ``scene.absorption``, in their order."""
+    overrides: list[str] = field(default_factory=list)
+    """The ``--set`` overrides applied to the file (a resume command repeats them)."""
 
     def to_yaml(self) -> str:
         return yaml.safe_dump(self.data, sort_keys=False, default_flow_style=None)
@@ -537,9 +581,10 @@ def format_validation_error(exc: ValidationError, model: type[BaseModel], prefix
 
 MAX_CONFIG_BYTES = 1 << 20
 """A config file larger than this (1 MiB; the shipped ones are under 2 kB) is refused unread."""
-MAX_CONFIG_NODES = 100_000
-"""Values a config may hold once its aliases are expanded: a "billion laughs" file of nested
-aliases is a few hundred bytes that every later walk over it would expand to 10^9 values."""
+MAX_CONFIG_NODES = 10_000
+"""Values a config may hold once its aliases are expanded (the largest shipped config has 110): a
+"billion laughs" file of nested aliases is a few hundred bytes that every later walk over it would
+expand to 10^9 values, and a flat list of 500,000 numbers took 18 s and 550 MB to parse whole."""
 MAX_CONFIG_DEPTH = 32
 """Nesting depth of mappings and lists (the deepest shipped config has 6)."""
 
@@ -560,11 +605,28 @@ def _check_size(node: Any, where: str) -> None:
         stack.extend((child, depth + 1) for child in children)
 
 
+class _CountingLoader(yaml.SafeLoader):
+    """PyYAML's safe loader that stops composing once a document holds more than MAX_CONFIG_NODES
+    nodes, before the rest of an oversized file is parsed."""
+
+    def __init__(self, stream: str, where: str) -> None:
+        super().__init__(stream)
+        self.where, self.nodes = where, 0
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        self.nodes += 1
+        if self.nodes > MAX_CONFIG_NODES:
+            raise ConfigError(f"{self.where}: more than {MAX_CONFIG_NODES} values; refused")
+        return super().compose_node(parent, index)
+
+
 def safe_yaml(text: str, where: str) -> Any:
     """Parse YAML with the safe loader (plain data only, never objects), within the size limits;
     errors name ``where`` and the line."""
+    loader = None
     try:
-        data = yaml.safe_load(text)
+        loader = _CountingLoader(text, where)  # its reader refuses control characters at once
+        data = loader.get_single_data()
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         at = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "unknown position"
@@ -573,6 +635,14 @@ def safe_yaml(text: str, where: str) -> Any:
         raise ConfigError(f"{where}: malformed YAML: {exc}") from None
     except RecursionError:  # the parser recurses once per nesting level
         raise ConfigError(f"{where}: nested deeper than {MAX_CONFIG_DEPTH} levels; refused") from None
+    except ValueError as exc:  # an integer of more digits than Python converts, a date that does not exist
+        if "integer string conversion" in str(exc):
+            raise ConfigError(f"{where}: an integer of more than {sys.get_int_max_str_digits():,} digits; "
+                              "refused") from None
+        raise ConfigError(f"{where}: a value YAML cannot read: {exc}") from None
+    finally:
+        if loader is not None:
+            loader.dispose()
     _check_size(data, where)
     return data
 
@@ -738,6 +808,21 @@ def _check_open_caps(tank: Tank, where: str) -> None:
     if bad:
         raise ConfigError(f"{where}.open: {bad} are not end caps of a cylinder along {tank.cylinder.axis} "
                           f"(its caps: {', '.join(caps)})")
+
+
+def _check_output_count(output: OutputSettings, t_end: float, source: str) -> None:
+    """Refuse output cadences that would write more snapshots or probe samples than their limits."""
+    cadences = [("every", output.every, "max_snapshots", output.max_snapshots, "snapshots")]
+    if output.probes:
+        cadences.append(("probe_every", output.probe_every or output.every, "max_probe_samples",
+                         output.max_probe_samples, "probe samples"))
+    for key, every, limit_key, limit, what in cadences:
+        ratio = t_end / every  # t = 0 and every multiple of every up to t_end: floor(ratio) + 1
+        if ratio + 1 > limit:
+            count = f"{math.floor(ratio + 1e-6) + 1:,}" if ratio < 1e18 else f"{ratio:.3g}"
+            raise ConfigError(f"{source}: output.{key}: {every:g} s up to run.t_end = {t_end:g} s would take {count} "
+                              f"{what}, more than output.{limit_key} = {limit:,}; choose a longer output.{key} or "
+                              f"raise output.{limit_key}")
 
 
 def _check_probes(output: OutputSettings, dim: int, source: str) -> None:
@@ -920,6 +1005,7 @@ def resolve(data: dict[str, Any], source: str = "<config>", allow_import: bool =
         raise ConfigError(format_validation_error(exc, TopLevel, (), source)) from None
     _check_scene_shapes(top.scene, source)
     _check_probes(top.output, top.scene.dimension, source)
+    _check_output_count(top.output, top.run.t_end, source)
     unknown = [f for f in top.physics if f not in FAMILIES]
     if unknown:
         close = difflib.get_close_matches(unknown[0], list(FAMILIES), n=1, cutoff=0.5)
@@ -935,6 +1021,11 @@ def resolve(data: dict[str, Any], source: str = "<config>", allow_import: bool =
         plugins["eos"] = _material_eos(registry, top.scene, plugins["eos"], top.physics.get("eos"), source, allow_import)
         plugins["energy"] = _material_energy(registry, top.scene, plugins["energy"], top.physics.get("energy"),
                                              source, allow_import)
+    for family, plugin in plugins.items():
+        if top.scene.dimension not in plugin.dimensions:
+            raise ConfigError(f"{source}: physics.{family}: {physics[family]['name']} works in "
+                              f"{' and '.join(map(str, plugin.dimensions))} dimensions, not in the scene's "
+                              f"{top.scene.dimension} (scene.dimension)")
     for plugin in plugins.values():
         try:
             plugin.check_plugins(plugins)
@@ -959,9 +1050,29 @@ def resolve(data: dict[str, Any], source: str = "<config>", allow_import: bool =
 
 
 def load_config(path: str | Path, overrides: list[str] | None = None, allow_import: bool = False) -> ResolvedConfig:
-    """Read, override and validate a config file (the Python face of ``sphfw validate``)."""
-    data = apply_overrides(read_yaml(path), list(overrides or []))
-    return resolve(data, source=str(path), allow_import=allow_import)
+    """Read, override and validate a config file (the Python face of ``sphfw validate``). An error
+    at a key an override set names the override, not the file."""
+    overrides = list(overrides or [])
+    data = apply_overrides(read_yaml(path), overrides)
+    try:
+        cfg = resolve(data, source=str(path), allow_import=allow_import)
+    except ConfigError as exc:
+        raise ConfigError(_blame_overrides(str(exc), str(path), overrides)) from None
+    cfg.overrides = overrides
+    return cfg
+
+
+def _blame_overrides(message: str, source: str, overrides: list[str]) -> str:
+    """Each line of ``message`` that starts at a key (or inside a key) an override set starts at the override."""
+    keys = {item.partition("=")[0].strip(): item for item in overrides}
+    lines = []
+    for line in message.split("\n"):
+        for key, item in keys.items():
+            if line.startswith((f"{source}: {key}:", f"{source}: {key}.")):
+                line = f"--set {item!r}: " + line[len(source) + 2:]
+                break
+        lines.append(line)
+    return "\n".join(lines)
 
 
 def json_schema() -> dict[str, Any]:

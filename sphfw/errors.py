@@ -1,6 +1,9 @@
 """Errors that are part of the public contract: each maps to an exit code of ``sphfw``."""
 from __future__ import annotations
 
+RUN_LOG_NOTE = "sphfw: the traceback is in "
+"""The start of the note a run adds to an unexpected exception it logged, naming its run.log."""
+
 
 class SphfwError(Exception):
     """Base class of the errors ``sphfw`` reports as a message instead of a traceback."""

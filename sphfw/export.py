@@ -51,7 +51,20 @@ def read_fields(path: Path) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
         raise RunInputError(f"{path}: not a readable snapshot ({exc})") from None
     if "x" not in fields or "time" not in attrs:
         raise RunInputError(f"{path}: not a sphfw snapshot (no dataset x or no attribute time)")
+    _check_shapes(path, fields, attrs)
     return fields, attrs
+
+
+def _check_shapes(path: Path, fields: dict[str, np.ndarray], attrs: dict[str, Any]) -> None:
+    """One row per particle in every dataset, positions and vectors with the run's dimension."""
+    x = fields["x"]
+    dimension = attrs.get("dimension", x.shape[-1] if x.ndim == 2 else None)
+    if x.ndim != 2 or x.shape[1] != dimension or dimension not in (1, 2, 3):
+        raise RunInputError(f"{path}: x has shape {x.shape}, not (particles, {dimension}): a damaged snapshot")
+    for name, values in fields.items():
+        if values.shape[:1] != x.shape[:1] or values.ndim > 2 or (values.ndim == 2 and values.shape[1] != dimension):
+            raise RunInputError(f"{path}: {name} has shape {values.shape}, but x has {x.shape}: a damaged snapshot "
+                                "(each dataset has one row per particle, vectors one column per dimension)")
 
 
 def snapshot_times(files: list[Path]) -> np.ndarray:

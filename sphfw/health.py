@@ -7,17 +7,22 @@ finite. The checks compare those few numbers with the limits of ``run.health``; 
 fires are the offending particles looked up, to name them. A check's action is ``fail`` (stop
 with an InstabilityError: exit code 3, the message naming the check, step, time, particle ids
 and positions; the runner keeps the snapshots written so far and dumps the state at failure to
-``failure_state.h5``), ``warn`` (logged once, at its first firing, and counted; the count is
-logged at the end) or ``off``.
+``failure_state.h5``), ``warn`` (logged and shown on the terminal once, at its first firing,
+and counted; ``summary_line`` gives the counts for the run's last line) or ``off``.
+
+A snapshot is never written with non-finite evolved values, whatever ``finite``'s action
+(``check_snapshot``): a warning lets a run go on past a NaN, not fill its output with them.
 """
 from __future__ import annotations
 
 import logging
 import math
+import sys
 from typing import Any
 
 import numpy as np
 from numba import njit
+from tqdm import tqdm
 
 from .config import HealthSettings
 from .errors import InstabilityError
@@ -26,19 +31,26 @@ from .plugin import MATERIAL_FIELD
 
 log = logging.getLogger("sphfw")
 
-REDUCED = ("density", "mach", "clumping", "energy")
+REDUCED = ("density", "mach", "clumping", "energy", "neighbours")
 """The checks that read ``fluid_reductions``."""
 NAMED_PARTICLES = 5
 """Offending particles a message names (ids and positions)."""
+H_MAX_FIELD = "h_max"
+"""A per-particle bound of h that a smoothing-length plugin may bring (as an auxiliary field,
+e.g. the variable smoothing lengths' ``h_max``): once a fluid particle's h reaches it, a warning
+is logged and shown once (not a check: the plugin is doing what it was asked)."""
 
 
 @njit(cache=True)
-def fluid_reductions(kind, rho, v, c, rmin, m, x, gravity, e):  # type: ignore[no-untyped-def]
-    """Over the fluid: min rho, max rho, max |v|/c, min rmin and the total energy
-    m (|v|^2/2 - g.x + e); ``e`` is empty without an energy equation. One serial pass: at a few
-    thousand particles a parallel launch and numpy's reductions of per-thread partials cost more
-    than the pass, and at 10^6 particles it takes under 1 % of a step."""
+def fluid_reductions(kind, rho, v, c, rmin, m, x, gravity, e, h, nn, h_max):  # type: ignore[no-untyped-def]
+    """Over the fluid: min rho, max rho, max |v|/c, min rmin, the total energy
+    m (|v|^2/2 - g.x + e), min h, max h, max and mean neighbour count, and how many particles
+    have h at their bound ``h_max``; ``e`` and ``h_max`` are empty when the scheme has no such
+    field. One serial pass: at a few thousand particles a parallel launch and numpy's reductions
+    of per-thread partials cost more than the pass, and at 10^6 particles it takes under 1 % of a
+    step."""
     lo_rho, hi_rho, mach, closest, energy = np.inf, -np.inf, 0.0, np.inf, 0.0
+    lo_h, hi_h, hi_nn, total_nn, fluid, bound = np.inf, 0.0, 0, 0, 0, 0
     for i in range(kind.shape[0]):
         if kind[i] != FLUID:
             continue
@@ -52,7 +64,15 @@ def fluid_reductions(kind, rho, v, c, rmin, m, x, gravity, e):  # type: ignore[n
         mach = max(mach, math.sqrt(speed2) / c[i]) if c[i] > 0 else mach
         closest = min(closest, rmin[i])
         energy += m[i] * (0.5 * speed2 + potential + (e[i] if e.shape[0] else 0.0))
-    return lo_rho, hi_rho, mach, closest, energy
+        lo_h = min(lo_h, h[i])
+        hi_h = max(hi_h, h[i])
+        hi_nn = max(hi_nn, nn[i])
+        total_nn += nn[i]
+        fluid += 1
+        if h_max.shape[0] and h[i] >= h_max[i]:
+            bound += 1
+    mean_nn = total_nn / fluid if fluid else 0.0
+    return lo_rho, hi_rho, mach, closest, energy, lo_h, hi_h, hi_nn, mean_nn, bound
 
 
 class Health:
@@ -71,10 +91,28 @@ class Health:
             "leakage": settings.leakage.action,
             "energy": settings.energy.action or ("off" if walls_move else "warn"),
             "clumping": settings.clumping.action,
+            "neighbours": settings.neighbours.action,
         }
         self.gravity = ctx.potential_gravity
         self.warnings: dict[str, int] = {}
         self.start_energy, self.energy_scale = self._energy_reference(state)
+        self.start_h, self.start_neighbours = self._neighbour_reference(state)
+        self.h_max_noted = False
+        """Whether the warning that h reached its bound (``H_MAX_FIELD``) was given."""
+
+    def _neighbour_reference(self, state: Any) -> tuple[tuple[float, float], tuple[int, float]]:
+        """The fluid's range of h at the start as the particles' spacing gives it,
+        h_factor (m / rho)^(1/D) (h_factor = ctx.h / ctx.dx; m = rho_block dx_block^D, so this is
+        each block's h_factor dx_block inside it), with the first evaluation's density: not the h
+        of that evaluation, which a wrong smoothing length has already spoilt; and the (max,
+        mean) neighbour count of the fluid after that evaluation."""
+        f = state.fields
+        fluid = f["kind"] == FLUID
+        with np.errstate(all="ignore"):
+            h = self.ctx.h / self.ctx.dx * (f["m"][fluid] / f["rho"][fluid]) ** (1.0 / self.ctx.dimension)
+        nn = state.rates["nn"][fluid] if "nn" in state.rates else np.zeros(0, dtype=np.int64)
+        return ((float(h.min(initial=np.inf)), float(h.max(initial=0.0))),
+                (int(nn.max(initial=0)), float(nn.mean()) if nn.size else 0.0))
 
     def _energy_reference(self, state: Any) -> tuple[float, float]:
         """E(0) and the scale its growth is measured against: kinetic + gravitational energy
@@ -94,12 +132,16 @@ class Health:
         """Every check that reads the state; an InstabilityError for the first that fails."""
         if self.actions["finite"] != "off":
             self.check_finite(state)
-        if all(self.actions[check] == "off" for check in REDUCED):
-            return
         f = state.fields
+        if all(self.actions[check] == "off" for check in REDUCED) and (self.h_max_noted or H_MAX_FIELD not in f):
+            return
         empty = np.zeros(0)
-        low, high, mach, closest, energy = fluid_reductions(f["kind"], f["rho"], f["v"], f["c"], state.rates["rmin"],
-                                                            f["m"], f["x"], self.gravity, f.get("e", empty))
+        low, high, mach, closest, energy, lo_h, hi_h, hi_nn, mean_nn, bound = fluid_reductions(
+            f["kind"], f["rho"], f["v"], f["c"], state.rates["rmin"], f["m"], f["x"], self.gravity, f.get("e", empty),
+            f["h"], state.rates["nn"], f.get(H_MAX_FIELD, empty))
+        if bound and not self.h_max_noted:
+            self._note_h_max(state, bound)
+        self._check_neighbours(state, lo_h, hi_h, hi_nn, mean_nn)
         s = self.settings
         span = f"fluid density {low:.6g} to {high:.6g} kg/m^3"
         if MATERIAL_FIELD in f:  # each particle against its own material's rho0
@@ -126,6 +168,47 @@ class Health:
             self._fire("energy", state, f"the total energy grew by {growth:.3g} of its start's scale "
                        f"(limit {s.energy.growth:g}) in a scene without energy input", None)
 
+    def _check_neighbours(self, state: Any, lo_h: float, hi_h: float, hi_nn: int, mean_nn: float) -> None:
+        """'neighbours': h or neighbour counts far outside the start's range (``NeighboursCheck``)."""
+        if self.actions["neighbours"] == "off":
+            return
+        limits = self.settings.neighbours
+        ratio, counts = limits.h_ratio, limits.neighbour_ratio
+        (h_lo0, h_hi0), (nn_hi0, nn_mean0) = self.start_h, self.start_neighbours
+        h_outside, crowded, thinned = hi_h > ratio * h_hi0 or lo_h < h_lo0 / ratio, hi_nn > counts * nn_hi0, \
+            mean_nn < nn_mean0 / counts
+        if not (h_outside or crowded or thinned) or not self._acts("neighbours"):
+            return
+        f, fluid = state.fields, state.fields["kind"] == FLUID  # only now: the particles to name
+        start = (f"(at the start {h_lo0:.4g} to {h_hi0:.4g} m, at most {nn_hi0} neighbours, {nn_mean0:.3g} "
+                 f"on average)")
+        if h_outside:
+            outside = fluid & ((f["h"] > ratio * h_hi0) | (f["h"] < h_lo0 / ratio))
+            self._fire("neighbours", state, f"fluid smoothing length {lo_h:.4g} to {hi_h:.4g} m, more than "
+                       f"{ratio:g} times outside the start's range {start} (a variable h is bounded by "
+                       "physics.smoothing_length.h_max; run.health.neighbours.h_ratio sets this limit)", outside)
+        elif crowded:
+            many = fluid & (state.rates["nn"] > counts * nn_hi0)
+            self._fire("neighbours", state, f"{int(many.sum())} fluid particles with up to {hi_nn} neighbours, "
+                       f"more than {counts:g} times the start's largest count {start}", many)
+        else:
+            few = fluid & (state.rates["nn"] < nn_mean0 / counts)
+            self._fire("neighbours", state, f"the fluid's mean neighbour count fell to {mean_nn:.3g}, below the "
+                       f"start's mean over {counts:g} {start}", few)
+
+    def _note_h_max(self, state: Any, bound: int) -> None:
+        """The warning, once, that h reached the bound a smoothing-length plugin put on it."""
+        self.h_max_noted = True
+        f = state.fields
+        at = np.flatnonzero((f["kind"] == FLUID) & (f["h"] >= f[H_MAX_FIELD]))[:NAMED_PARTICLES]
+        particles = f"{bound} fluid particle{'s' if bound != 1 else ''}"
+        self._show(f"the smoothing length of {particles} reached its bound h_max = "
+                   f"{float(f[H_MAX_FIELD][at[0]]):.4g} m at step {state.step}, t = {state.time:.6g} s (first ids "
+                   f"{f['id'][at].tolist()} at {np.round(f['x'][at], 6).tolist()}): h stops following the "
+                   "expansion there and the neighbour counts fall as it goes on (logged once); "
+                   "physics.smoothing_length.h_max or h_max_expansion raise the bound, and the pair loops' cost "
+                   "with it")
+
     def reference_density(self, f: dict[str, np.ndarray]) -> np.ndarray | float:
         """rho0, or each particle's material's rho0 in a scene of several materials."""
         if MATERIAL_FIELD in f:
@@ -142,13 +225,34 @@ class Health:
         return action != "off"
 
     def check_finite(self, state: Any) -> None:
-        """'finite': every evolved value of every particle."""
+        """'finite': every evolved value of every particle (the first field found fires, once a step)."""
+        found = self._non_finite(state)
+        if found:
+            name, bad = found[0]
+            self._fire("finite", state, f"non-finite {name} for {int(bad.sum())} particles", bad)
+
+    @staticmethod
+    def _non_finite(state: Any) -> list[tuple[str, np.ndarray]]:
+        """Each evolved field with a value that is not finite, and the mask of its particles."""
+        found = []
         for name in state.evolved:
             values = state.fields[name]
             if np.isfinite(values.sum()):  # a sum is NaN or Inf as soon as one value is
                 continue
-            bad = ~np.isfinite(values if values.ndim == 1 else values.sum(axis=1))
-            self._fire("finite", state, f"non-finite {name} for {int(bad.sum())} particles", bad)
+            found.append((name, ~np.isfinite(values if values.ndim == 1 else values.sum(axis=1))))
+        return found
+
+    def check_snapshot(self, state: Any) -> None:
+        """Before a snapshot is written: an InstabilityError (exit code 3) if any evolved value is
+        not finite, whatever the 'finite' check's action. With ``warn`` (or ``off``) a run may
+        step on past a NaN, but a snapshot of NaNs is no result: the run stops there, its earlier
+        snapshots kept and this state dumped to ``failure_state.h5`` by the runner."""
+        found = self._non_finite(state)
+        if found:
+            detail = ", ".join(f"non-finite {name} for {int(bad.sum())} particles" for name, bad in found)
+            self._fire("finite", state, f"{detail}, in the snapshot about to be written (a snapshot is never "
+                       "written with non-finite values, whatever run.health.finite.action); the particles named are "
+                       f"those of {found[0][0]}", found[0][1], "fail")
 
     def left_domain(self, state: Any, left: np.ndarray) -> None:
         self._fire("domain", state, f"{int(left.sum())} fluid particles left the domain (taken out of the run)", left)
@@ -172,9 +276,30 @@ class Health:
             raise InstabilityError(message.format("failed"))
         self.warnings[check] = self.warnings.get(check, 0) + 1
         if self.warnings[check] == 1:
-            log.warning(message.format("warned") + " (further warnings of this check are counted, not logged)")
+            self._show(message.format("warned") + " (further warnings of this check are counted, not shown)")
+
+    @staticmethod
+    def _show(message: str) -> None:
+        """A warning in run.log and on the terminal (stderr, above a progress bar). Without any
+        handler (a simulation stepped outside ``sphfw run``) logging's last resort prints it
+        to stderr already."""
+        handled = log.hasHandlers()
+        log.warning(message)
+        if handled:
+            tqdm.write(f"sphfw: warning: {message}", file=sys.stderr)
 
     def summary(self) -> None:
         """Log how often each check warned (at the end of a run)."""
         for check, count in self.warnings.items():
             log.warning("check '%s' warned at %d steps", check, count)
+
+    def summary_line(self) -> str | None:
+        """The warnings of the run so far in one line, for the run's last message, e.g.
+        '3 health warnings: clumping x 18,493 steps, mach x 2 steps, domain x 1 step' (each
+        check once, with the number of steps it warned at); None if none warned."""
+        if not self.warnings:
+            return None
+        counts = ", ".join(f"{check} x {count:,} step{'s' if count != 1 else ''}"
+                           for check, count in self.warnings.items())
+        total = len(self.warnings)
+        return f"{total} health warning{'s' if total != 1 else ''}: {counts} (run.log has the first of each)"

@@ -55,7 +55,9 @@ from dataclasses import dataclass
 from typing import Any, ClassVar, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict
+from pydantic import ConfigDict
+
+from .models import StrictModel
 
 Stage = Literal["sum", "particle", "force", "gradient"]
 Schedule = Literal["evaluation", "periodic"]
@@ -119,8 +121,9 @@ class FieldSpec:
         return tuple(dim + 1 if axis == "dim+1" else dim for axis in self.shape)
 
 
-class Parameters(BaseModel):
-    """Base of every plugin's parameter model: unknown keys are errors, not ignored."""
+class Parameters(StrictModel):
+    """Base of every plugin's parameter model: unknown keys are errors, not ignored, and true/false
+    is no number."""
 
     model_config = ConfigDict(extra="forbid", validate_assignment=True, allow_inf_nan=False)
 
@@ -262,6 +265,8 @@ class Plugin:
 
     family: ClassVar[str] = ""
     Parameters: ClassVar[type[Parameters]] = NoParameters
+    dimensions: ClassVar[tuple[int, ...]] = (1, 2, 3)
+    """The scene dimensions the plugin works in; a config choosing it for another is refused."""
     uses_time_step: ClassVar[bool] = False
     """Whether the step size dt is appended to this plugin's run-time parameters at each evaluation."""
     uses_time: bool = False

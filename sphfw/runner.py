@@ -6,7 +6,7 @@ import json
 import logging
 import os
 import platform
-import shutil
+import shlex
 import signal
 import sys
 import threading
@@ -28,7 +28,15 @@ from .checkpoint import (
     write_checkpoint,
 )
 from .config import ResolvedConfig
-from .errors import ConfigError, InstabilityError, OutputError, RunInterrupted
+from .errors import (
+    RUN_LOG_NOTE,
+    ConfigError,
+    InstabilityError,
+    OutputError,
+    RunInterrupted,
+    SphfwError,
+)
+from .health import Health
 from .io import (
     remove_stale_temporaries,
     write_diagnostics,
@@ -54,6 +62,8 @@ class RunResult:
     """Wall time spent stepping, over every session of a resumed run."""
     particles: int
     snapshots: int
+    health_warnings: str | None = None
+    """The health checks that warned, counted in one line (``Health.summary_line``); None if none did."""
 
     @property
     def particle_steps_per_second(self) -> float:
@@ -70,7 +80,7 @@ def package_versions(cfg: ResolvedConfig) -> dict[str, str]:
     versions = {"python": platform.python_version(), "sphfw": __version__}
     registry = get_registry()
     chosen = {info.package for family, plugin in cfg.plugins.items()
-              for info in registry.plugins.get(family, {}).values() if info.cls is type(plugin)}
+              if (info := registry.info_of(family, type(plugin))) is not None}
     for dist in [*CORE_DISTRIBUTIONS, *sorted(chosen - {"sphfw"})]:
         try:
             versions[dist] = metadata.version(dist)
@@ -83,34 +93,82 @@ def default_outdir(cfg: ResolvedConfig) -> Path:
     return Path(cfg.output.dir) if cfg.output.dir else Path("runs") / Path(cfg.source).stem
 
 
-RUN_MARKERS = ("config.yaml", "diagnostics.nc")
-"""Files that show a folder holds an earlier sphfw run."""
+RUN_MARKER = ".sphfw-run"
+"""The file that makes a folder a sphfw run folder: written first, holding sphfw's version. Only a
+folder with it is ever moved aside or cleaned for a new run."""
+RUN_FILES = ("config.yaml", "run.log", "diagnostics.nc", "particles.xdmf", CHECKPOINT_FILE, "failure_state.h5")
+"""What a run writes at the top of its folder besides the marker and its snapshots."""
+SNAPSHOT_FILES = ("snap_*.h5", ".*.tmp")
+"""What a run writes in its ``snapshots`` folder (snapshots and unfinished writes)."""
 
 
-def prepare_outdir(outdir: Path, overwrite: bool = False) -> Path | None:
-    """Create ``outdir``; an earlier run there is moved aside, never overwritten, unless
-    ``overwrite`` (then it is deleted). Returns where the earlier run went.
+def _refuse(outdir: Path, reason: str) -> ConfigError:
+    return ConfigError(f"output folder {outdir} {reason}")
 
-    A non-empty folder that is not a sphfw run is refused, never moved nor deleted: ``-o ~``
-    must not touch a home directory.
+
+def _is_run_folder(outdir: Path) -> bool:
+    return (outdir / RUN_MARKER).is_file()
+
+
+def _holds_working_directory(outdir: Path) -> bool:
+    cwd = Path.cwd().resolve()
+    return outdir.resolve() == cwd or outdir.resolve() in cwd.parents
+
+
+def _clean_run_folder(outdir: Path, config: Path | None) -> None:
+    """Delete what an earlier run wrote in ``outdir`` (RUN_FILES, its snapshots, the marker), and
+    nothing else: the folder and whatever a user put there stay."""
+    written = [outdir / name for name in RUN_FILES] + [outdir / RUN_MARKER]
+    written += [p for pattern in SNAPSHOT_FILES for p in (outdir / "snapshots").glob(pattern)]
+    written += [p for p in outdir.glob(".*.tmp")]
+    if config is not None and any(p.exists() and p.resolve() == config.resolve() for p in written):
+        raise _refuse(outdir, f"holds the config being run ({config}), which --overwrite would delete; copy it "
+                              "elsewhere and run the copy")
+    for path in written:
+        if path.is_file() or path.is_symlink():
+            path.unlink()
+    with contextlib.suppress(OSError):  # only if empty: a user's files in it stay
+        (outdir / "snapshots").rmdir()
+
+
+def _keep_aside(outdir: Path) -> Path:
+    """Rename an earlier run folder OUTDIR.previous-N (the first N free); returns the new name."""
+    if _holds_working_directory(outdir):
+        raise _refuse(outdir, "holds an earlier run and is (or holds) the working directory, which cannot be "
+                              "renamed to keep that run; choose another -o, or pass --overwrite to replace it")
+    k = 1
+    while (outdir.parent / f"{outdir.name}.previous-{k}").exists():
+        k += 1
+    kept = outdir.parent / f"{outdir.name}.previous-{k}"
+    os.replace(outdir, kept)
+    return kept
+
+
+def _mark(outdir: Path) -> None:
+    (outdir / "snapshots").mkdir(parents=True, exist_ok=True)
+    if not _is_run_folder(outdir):
+        write_text(outdir / RUN_MARKER, f"sphfw {__version__}\n")
+
+
+def prepare_outdir(outdir: Path, overwrite: bool = False, config: Path | None = None) -> Path | None:
+    """Make ``outdir`` a run folder, its marker written first. An earlier run there is moved aside
+    (OUTDIR.previous-N) or, with ``overwrite``, has its files deleted; the folder itself, the
+    ``config`` being run and anything sphfw did not write are never deleted. A non-empty folder
+    without the marker is refused (exit 2), never moved nor emptied: ``-o ~`` or ``-o .`` must not
+    touch a home or working directory. Returns where the earlier run went, if it was moved.
     """
     kept = None
     try:
         if outdir.exists() and any(outdir.iterdir()):
-            if not any((outdir / marker).exists() for marker in RUN_MARKERS):
-                raise ConfigError(f"output folder {outdir} is not empty and holds no sphfw run; choose another -o")
+            if not _is_run_folder(outdir):
+                raise _refuse(outdir, f"is not empty and holds no sphfw run (no {RUN_MARKER} file); choose another -o")
             if overwrite:
-                shutil.rmtree(outdir)
-                (outdir / "snapshots").mkdir(parents=True)
-                return None
-            k = 1
-            while (outdir.parent / f"{outdir.name}.previous-{k}").exists():
-                k += 1
-            kept = outdir.parent / f"{outdir.name}.previous-{k}"
-            os.replace(outdir, kept)
-        (outdir / "snapshots").mkdir(parents=True, exist_ok=True)
+                _clean_run_folder(outdir, config)
+            else:
+                kept = _keep_aside(outdir)
+        _mark(outdir)
     except OSError as exc:
-        raise ConfigError(f"cannot use output folder {outdir}: {exc.strerror or exc}") from None
+        raise _refuse(outdir, f"cannot be used: {exc.strerror or exc}") from None
     return kept
 
 
@@ -146,12 +204,13 @@ class _Output:
     """Snapshots, the XDMF index and the diagnostics of one run folder, and the next output time."""
 
     def __init__(self, outdir: Path, attrs: dict[str, Any], books: RunBookkeeping, probes: Probes,
-                 probe_every: float) -> None:
+                 probe_every: float, health: Health | None) -> None:
         self.outdir = outdir
         self.books = books
         self.attrs = attrs
         self.probes = probes
         self.probe_every = probe_every
+        self.health = health
 
     def sample_probes(self, sim: Simulation) -> None:
         """Sample the probes if a probe time has come (at or after it: the steps do not land on them)."""
@@ -160,6 +219,10 @@ class _Output:
             self.books.next_probe += self.probe_every
 
     def snapshot(self, state: Any, row: dict[str, Any]) -> None:
+        """Write a snapshot, the XDMF index and the diagnostics; a state with non-finite values
+        stops the run (exit 3) instead, whatever run.health.finite.action says."""
+        if self.health is not None:
+            self.health.check_snapshot(state)
         snapshots = self.books.snapshots
         name = f"snapshots/snap_{len(snapshots):05d}.h5"
         with _writing(self.outdir / name, self.books):
@@ -174,6 +237,48 @@ class _Output:
         probes = self.probes.dataset(self.books.probe_rows) if self.books.probe_rows else None
         with _writing(self.outdir / "diagnostics.nc", self.books):
             write_diagnostics(self.outdir / "diagnostics.nc", self.books.rows, self.attrs, probes)
+
+
+class _ProgressBar:
+    """tqdm's bar on a terminal."""
+
+    def __init__(self, time: float, t_end: float) -> None:
+        self.bar = tqdm(total=t_end, initial=time, unit="s", file=sys.stderr, dynamic_ncols=True,
+                        bar_format="{l_bar}{bar}| t={n:.4f}/{total:.4g} s [{elapsed}<{remaining}{postfix}]")
+
+    def show(self, time: float, step: int, steps_per_second: float) -> None:
+        self.bar.update(time - self.bar.n)
+        self.bar.set_postfix_str(f"step {step}, {steps_per_second:.0f} steps/s", refresh=False)
+
+    def close(self) -> None:
+        self.bar.close()
+
+
+class _ProgressLines:
+    """Progress where stderr is no terminal (a log file, a pipe, a batch job): one line every
+    ``every`` seconds of wall time and one at the end, instead of a bar's carriage returns."""
+
+    def __init__(self, t_end: float, every: float = 10.0, stream: Any = None, silent: bool = False) -> None:
+        self.t_end, self.every, self.silent = t_end, every, silent
+        self.stream = stream or sys.stderr
+        self.last = wallclock.monotonic()
+        self.line = ""
+
+    def show(self, time: float, step: int, steps_per_second: float) -> None:
+        self.line = f"sphfw: t = {time:.4g} of {self.t_end:.4g} s, step {step}, {steps_per_second:.0f} steps/s"
+        if not self.silent and wallclock.monotonic() - self.last >= self.every:
+            self.last = wallclock.monotonic()
+            print(self.line, file=self.stream, flush=True)
+
+    def close(self) -> None:
+        if not self.silent and self.line:
+            print(self.line, file=self.stream, flush=True)
+
+
+def _progress(show: bool, time: float, t_end: float) -> _ProgressBar | _ProgressLines:
+    if show and sys.stderr.isatty():
+        return _ProgressBar(time, t_end)
+    return _ProgressLines(t_end, silent=not show)
 
 
 class _StopSignals:
@@ -227,36 +332,65 @@ def run(cfg: ResolvedConfig, outdir: Path | None = None, progress: bool | None =
     """Run a resolved config to its end time, writing the run folder of the public contract.
 
     ``resume`` continues the run in ``outdir`` from its checkpoint; ``handle_signals`` makes SIGINT
-    and SIGTERM write a checkpoint and stop (``RunInterrupted``) instead of killing the run;
-    ``overwrite`` deletes an earlier run in ``outdir`` instead of keeping it aside.
+    and SIGTERM, from the first moment on, write a checkpoint at the first step it can and stop
+    (``RunInterrupted``) instead of killing the run; ``overwrite`` deletes an earlier run's files
+    in ``outdir`` instead of keeping it aside.
     """
     outdir = Path(outdir) if outdir is not None else default_outdir(cfg)
-    t0 = wallclock.perf_counter()
-    sim = Simulation.from_config(cfg)  # before touching the folder: a failure here loses nothing
-    probes = Probes.from_config(cfg, sim.state.fields)
-    books = restore(outdir / CHECKPOINT_FILE, sim, cfg.to_yaml()) if resume else None
-    compile_seconds = wallclock.perf_counter() - t0
-    kept = None if resume else prepare_outdir(outdir, overwrite)
-    handler = _attach_log(outdir)
-    try:
-        if kept is not None:
-            log.info("the earlier run in %s was kept as %s", outdir, kept)
-            print(f"sphfw: the earlier run in {outdir} was kept as {kept}", file=sys.stderr)
-        if books is not None:
-            log.info("resumed from the checkpoint at step %d, t = %.6g s", sim.state.step, sim.state.time)
-            for path in remove_stale_temporaries(outdir):
-                log.info("removed %s, left by a write the stopped run did not finish", path)
-        with _writing(outdir / "config.yaml"):
-            write_text(outdir / "config.yaml", cfg.to_yaml())
-        with _StopSignals() if handle_signals else contextlib.nullcontext() as signals:
+    with _StopSignals() if handle_signals else contextlib.nullcontext() as signals:
+        t0 = wallclock.perf_counter()
+        sim = Simulation.from_config(cfg)  # before touching the folder: a failure here loses nothing
+        probes = Probes.from_config(cfg, sim.state.fields)
+        books = restore(outdir / CHECKPOINT_FILE, sim, cfg.to_yaml()) if resume else None
+        compile_seconds = wallclock.perf_counter() - t0
+        source = Path(cfg.source)
+        if resume:
+            _mark(outdir)  # a run of an older sphfw has no marker yet
+        kept = None if resume else prepare_outdir(outdir, overwrite, source if source.is_file() else None)
+        handler = _attach_log(outdir)
+        try:
+            if kept is not None:
+                log.info("the earlier run in %s was kept as %s", outdir, kept)
+                print(f"sphfw: the earlier run in {outdir} was kept as {kept}", file=sys.stderr)
+            if books is not None:
+                log.info("resumed from the checkpoint at step %d, t = %.6g s", sim.state.step, sim.state.time)
+                for path in remove_stale_temporaries(outdir):
+                    log.info("removed %s, left by a write the stopped run did not finish", path)
+            with _writing(outdir / "config.yaml"):
+                write_text(outdir / "config.yaml", cfg.to_yaml())
             return _run(sim, outdir, cfg.run.progress if progress is None else progress, compile_seconds, books,
                         probes, signals)
-    except Exception:
-        log.exception("run failed")
-        raise
-    finally:
-        log.removeHandler(handler)
-        handler.close()
+        except RunInterrupted:
+            raise  # logged where it was raised
+        except KeyboardInterrupt:
+            log.info("interrupted at step %d, t = %.6g s, by a second Ctrl-C: no checkpoint written",
+                     sim.state.step, sim.state.time)
+            raise
+        except OutputError as exc:
+            raise OutputError(f"{exc}; {_after_output_error(cfg, outdir)}") from None
+        except SphfwError as exc:
+            log.error("run stopped: %s", exc)
+            raise
+        except Exception as exc:
+            log.exception("run failed")
+            exc.add_note(f"{RUN_LOG_NOTE}{outdir / 'run.log'}")
+            raise
+        finally:
+            log.removeHandler(handler)
+            handler.close()
+
+
+def resume_command(cfg: ResolvedConfig, outdir: Path) -> str:
+    """The command that continues this run from its checkpoint, with the run's --set overrides."""
+    sets = "".join(f" --set {shlex.quote(item)}" for item in cfg.overrides)
+    return f"sphfw run {shlex.quote(cfg.source)}{sets} --resume {shlex.quote(str(outdir))}"
+
+
+def _after_output_error(cfg: ResolvedConfig, outdir: Path) -> str:
+    """What to do after a failed write: resume from the checkpoint, if the run wrote one."""
+    if (outdir / CHECKPOINT_FILE).is_file():
+        return f"free space and continue from the last checkpoint with: {resume_command(cfg, outdir)}"
+    return "no checkpoint was written yet (run.checkpoint_minutes); free space and run again"
 
 
 def _run(sim: Simulation, outdir: Path, show_progress: bool, compile_seconds: float, books: RunBookkeeping | None,
@@ -273,22 +407,22 @@ def _run(sim: Simulation, outdir: Path, show_progress: bool, compile_seconds: fl
     attrs = {"sphfw_version": __version__, "versions": json.dumps(versions), "config": cfg.to_yaml(),
              "compile_seconds": compile_seconds}
     t_end, every = cfg.run.t_end, cfg.output.every
-    output = _Output(outdir, attrs, books or RunBookkeeping([], [], every), probes, cfg.output.probe_every or every)
+    output = _Output(outdir, attrs, books or RunBookkeeping([], [], every), probes, cfg.output.probe_every or every,
+                     sim.health)
     if books is None:
         probes.warn_near_walls(sim)
         output.sample_probes(sim)
-        output.snapshot(state, sim.diagnostics(0.0))
+        with _failure_dumped(outdir, state, output.books):
+            output.snapshot(state, sim.diagnostics(0.0))
     checkpoints = _Checkpoints(outdir / CHECKPOINT_FILE, cfg.run.checkpoint_minutes, cfg.to_yaml())
     max_steps = cfg.run.max_steps or sys.maxsize
     start = wallclock.perf_counter() - output.books.wall_seconds
-    bar = tqdm(total=t_end, initial=state.time, unit="s", disable=not show_progress, file=sys.stderr,
-               dynamic_ncols=True, bar_format="{l_bar}{bar}| t={n:.4f}/{total:.4g} s [{elapsed}<{remaining}{postfix}]")
+    bar = _progress(show_progress, state.time, t_end)
     try:
         while state.time < t_end * (1 - 1e-12) and state.step < max_steps:
             sim.advance(min(t_end, output.books.next_output))  # land on output times exactly
             if state.step % 50 == 0:
-                bar.update(state.time - bar.n)
-                bar.set_postfix_str(f"step {state.step}, {state.step / (wallclock.perf_counter() - start):.0f} steps/s", refresh=False)
+                bar.show(state.time, state.step, state.step / (wallclock.perf_counter() - start))
             output.sample_probes(sim)
             if state.time >= output.books.next_output * (1 - 1e-9):
                 output.snapshot(state, sim.diagnostics(wallclock.perf_counter() - start))
@@ -298,10 +432,9 @@ def _run(sim: Simulation, outdir: Path, show_progress: bool, compile_seconds: fl
             if checkpoints.maybe_write(sim, output.books, stop) and stop:
                 assert signals is not None and signals.received is not None
                 raise _interrupted(signals.received, sim, outdir)
-        bar.update(state.time - bar.n)
+        bar.show(state.time, state.step, state.step / (wallclock.perf_counter() - start))
     except InstabilityError:
-        with _writing(outdir / "failure_state.h5", output.books):
-            write_snapshot(outdir / "failure_state.h5", state.fields, state.time, state.step)
+        _dump_failure(outdir, state, output.books)
         raise
     finally:
         bar.close()
@@ -313,17 +446,34 @@ def _run(sim: Simulation, outdir: Path, show_progress: bool, compile_seconds: fl
     if sim.health is not None:
         sim.health.summary()
     if output.books.snapshots[-1][0] < state.time:
-        output.snapshot(state, sim.diagnostics(step_seconds))
+        with _failure_dumped(outdir, state, output.books):
+            output.snapshot(state, sim.diagnostics(step_seconds))
     result = RunResult(outdir, state.step, state.time, compile_seconds, step_seconds, state.n,
-                       len(output.books.snapshots))
+                       len(output.books.snapshots), sim.health.summary_line() if sim.health is not None else None)
     log.info("finished: %d steps to t = %.6g s in %.2f s (%.3g particle-steps/s), %d snapshots",
              result.steps, result.time, step_seconds, result.particle_steps_per_second, result.snapshots)
     return result
 
 
+def _dump_failure(outdir: Path, state: Any, books: RunBookkeeping) -> None:
+    """The state at which a run went unstable, in ``failure_state.h5`` beside its snapshots."""
+    with _writing(outdir / "failure_state.h5", books):
+        write_snapshot(outdir / "failure_state.h5", state.fields, state.time, state.step)
+
+
+@contextlib.contextmanager
+def _failure_dumped(outdir: Path, state: Any, books: RunBookkeeping) -> Iterator[None]:
+    try:
+        yield
+    except InstabilityError:
+        _dump_failure(outdir, state, books)
+        raise
+
+
 def _interrupted(signum: int, sim: Simulation, outdir: Path) -> RunInterrupted:
     name = signal.Signals(signum).name
-    log.info("stopped by %s after the checkpoint at step %d", name, sim.state.step)
-    return RunInterrupted(f"stopped by {name} at step {sim.state.step}, t = {sim.state.time:.6g} s, after writing "
-                          f"{outdir / CHECKPOINT_FILE}; continue with: sphfw run {sim.cfg.source} --resume {outdir}",
+    log.info("interrupted by %s: stopped after the checkpoint at step %d, t = %.6g s", name, sim.state.step,
+             sim.state.time)
+    return RunInterrupted(f"interrupted by {name} at step {sim.state.step}, t = {sim.state.time:.6g} s; the checkpoint "
+                          f"{outdir / CHECKPOINT_FILE} is written; continue with: {resume_command(sim.cfg, outdir)}",
                           signum)

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import functools
 import logging
+import os
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -104,16 +105,60 @@ def _expected_particles(cfg: ResolvedConfig) -> float:
     return fluid + walls
 
 
+PARTICLE_LIMIT_VARIABLE = "SPHFW_MAX_PARTICLES"
+"""The environment variable (set by ``sphfw run --max-particles``) that bounds scene.max_particles:
+a config may lower the guard, never raise it above what its runner allows."""
+DEFAULT_PARTICLE_LIMIT = 10_000_000
+BYTES_PER_PARTICLE = {1: 900, 2: 900, 3: 1400}
+"""Peak memory per particle of a run: 864 MB at 10^6 particles in 2D and 1.4 GB at 10^6 in 3D
+(docs/performance.md, measured); 1D, with fewer neighbours, is bounded by the 2D figure."""
+
+
+def particle_limit() -> int:
+    """The largest scene.max_particles a config may set: SPHFW_MAX_PARTICLES, or 10^7."""
+    raw = os.environ.get(PARTICLE_LIMIT_VARIABLE, "").strip()
+    if not raw:
+        return DEFAULT_PARTICLE_LIMIT
+    if not raw.isdigit() or int(raw) < 1:
+        raise ConfigError(f"{PARTICLE_LIMIT_VARIABLE}={raw!r}: expected a positive whole number of particles")
+    return int(raw)
+
+
+def _available_memory() -> int | None:
+    """MemAvailable of /proc/meminfo in bytes, None where there is no such file."""
+    try:
+        with open("/proc/meminfo", encoding="ascii") as fh:
+            for line in fh:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        return None
+    return None
+
+
+def _check_size(cfg: ResolvedConfig, expected: float) -> None:
+    """Refuse, before anything is allocated, a scene of more particles than scene.max_particles or
+    the runner's limit allow, or whose estimated memory exceeds what the machine has available."""
+    scene = cfg.scene
+    outside = particle_limit()
+    limit = min(scene.max_particles, outside)
+    if expected > limit:
+        which = (f"scene.max_particles = {scene.max_particles:,}" if limit == scene.max_particles else
+                 f"the limit of {outside:,} ({PARTICLE_LIMIT_VARIABLE} or sphfw run --max-particles; a config's "
+                 f"scene.max_particles cannot raise it)")
+        raise ConfigError(f"{cfg.source}: scene.dx: {scene.dx} m gives about {expected:.3g} particles, more than {which}")
+    need, available = expected * BYTES_PER_PARTICLE[scene.dimension], _available_memory()
+    if available is not None and need > available:
+        raise ConfigError(f"{cfg.source}: scene.dx: {scene.dx} m gives about {expected:.3g} particles, which need "
+                          f"about {need / 2**30:.3g} GiB of memory; this machine has {available / 2**30:.3g} GiB "
+                          "available")
+
+
 def build_particles(cfg: ResolvedConfig, ctx: SceneContext) -> dict[str, np.ndarray]:
     """The particles of a scene in their initial state: fluid blocks first, then walls."""
     scene = cfg.scene
     dim = scene.dimension
-    expected = _expected_particles(cfg)
-    if expected > scene.max_particles:
-        raise ConfigError(
-            f"{cfg.source}: scene.dx: {scene.dx} m gives about {expected:.3g} particles, more than "
-            f"scene.max_particles = {scene.max_particles}"
-        )
+    _check_size(cfg, _expected_particles(cfg))
     empty = np.zeros((0, dim))
     solids = [shape for shape in (t.shape() for t in scene.walls) if isinstance(shape, geometry.SolidBody)]
     blocks = [outside_solids(r.fill(b.dx or scene.dx), solids) for r, b in zip(scene.fluid_regions(), scene.fluid)]

@@ -38,7 +38,7 @@ from pydantic import Field, ValidationError
 
 from .config import Strict, format_validation_error, read_yaml
 from .errors import ConfigError
-from .io import atomic_path
+from .io import atomic_path, netcdf_bytes, write_bytes
 
 COST = ("wall_seconds", "compile_seconds", "step_seconds", "steps", "particles", "particle_steps_per_second", "end_time",
         "threads", "peak_memory_mb")
@@ -243,8 +243,7 @@ class Results:
         return xr.Dataset(variables, coords=self.coords)
 
     def write(self) -> None:
-        with atomic_path(self.path) as tmp:
-            self.dataset().to_netcdf(tmp, engine="h5netcdf")
+        write_bytes(self.path, netcdf_bytes(self.dataset()))
 
 
 def _coordinate(values: list[Any]) -> np.ndarray:

@@ -16,13 +16,18 @@ DATA = Path(sphfw_std.__file__).resolve().parent / "data"  # shipped with the me
 
 
 def pytest_configure(config: pytest.Config) -> None:
-    """Under pytest-xdist, share the cores among the workers: each worker's parallel loops use
-    its share of numba's threads, so that two workers on two cores do not contend."""
+    """Under pytest-xdist, share the cores among the workers: each worker's parallel loops (and
+    its subprocesses') use its share of numba's threads, so that two workers on two cores do not
+    contend."""
     workers = os.environ.get("PYTEST_XDIST_WORKER_COUNT")
     if workers:
         import numba
 
-        numba.set_num_threads(max(1, numba.config.NUMBA_NUM_THREADS // int(workers)))
+        share = max(1, numba.config.NUMBA_NUM_THREADS // int(workers))
+        numba.set_num_threads(share)
+        # the runs a test starts as subprocesses get the same share: with one thread each they
+        # load the serial passes the in-process tests compiled instead of compiling threaded ones
+        os.environ["NUMBA_NUM_THREADS"] = str(share)
 
 
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:

@@ -1,6 +1,7 @@
 """Helpers for tests: stepping a scene in process, and checking what a run left in its folder."""
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Any
 
@@ -170,3 +171,26 @@ def cli_runner() -> CliRunner:
         return CliRunner(mix_stderr=False)  # type: ignore[call-arg]
     except TypeError:  # click >= 8.2 always keeps them apart and has no such argument
         return CliRunner()
+
+
+class FailingWrites:
+    """``open`` for sphfw.io whose writes fail with ``error`` (errno.ENOSPC: a full disk) from the
+    ``fail_at``-th file whose name contains ``part`` on, after writing half of the bytes, as a
+    disk that fills up mid-write."""
+
+    def __init__(self, error: int, part: str, fail_at: int) -> None:
+        self.error, self.part, self.fail_at, self.count = error, part, fail_at, 0
+
+    def __call__(self, path: Any, mode: str = "r", *args: Any, **kwargs: Any) -> Any:
+        handle = open(path, mode, *args, **kwargs)  # noqa: SIM115 - the caller closes it
+        if "w" in mode and self.part in str(path):
+            self.count += 1
+            if self.count >= self.fail_at:
+                real_write = handle.write
+
+                def write(data: Any) -> int:
+                    real_write(bytes(data[: len(data) // 2]))
+                    raise OSError(self.error, os.strerror(self.error))
+
+                handle.write = write
+        return handle

@@ -14,7 +14,7 @@ import xarray as xr
 import yaml
 from click.testing import Result
 from conftest import small_tank
-from helpers import cli_runner
+from helpers import FailingWrites, cli_runner
 
 import sphfw.io
 from sphfw.cli import main
@@ -95,28 +95,10 @@ def test_a_config_cannot_send_its_output_outside_the_working_folder(tmp_path: Pa
         load_config(write(tmp_path / "out.yaml", data))
 
 
-class FailingDisk:
-    """h5py.File that fails like a full or read-only disk on the ``fail_at``-th snapshot it is
-    asked to write, after creating the (temporary) file, as a real disk fills up mid-write."""
-
-    def __init__(self, error: int, fail_at: int) -> None:
-        self.error, self.fail_at, self.snapshots = error, fail_at, 0
-        self.real = h5py.File
-
-    def __call__(self, name: object, mode: str = "r", *args: object, **kwargs: object) -> h5py.File:
-        handle = self.real(name, mode, *args, **kwargs)
-        if mode == "w" and ".snap_" in str(name):
-            self.snapshots += 1
-            if self.snapshots == self.fail_at:
-                handle.close()
-                raise OSError(self.error, os.strerror(self.error))
-        return handle
-
-
 @pytest.mark.parametrize("error", [errno.ENOSPC, errno.EROFS])
 def test_a_full_or_read_only_disk_ends_the_run_with_exit_1_and_keeps_what_was_written(
         tmp_path: Path, monkeypatch: pytest.MonkeyPatch, error: int) -> None:
-    monkeypatch.setattr(sphfw.io.h5py, "File", FailingDisk(error, fail_at=3))
+    monkeypatch.setattr(sphfw.io, "open", FailingWrites(error, ".snap_", fail_at=3), raising=False)
     outdir = tmp_path / "run"
     result = sphfw_cli("run", str(tiny_tank(tmp_path)), "-o", str(outdir))
     assert result.exit_code == 1, result.output

@@ -28,6 +28,7 @@ class TaylorGreenParameters(Parameters):
 class TaylorGreen(InitialConditionPlugin):
     __doc__ = __doc__
     Parameters = TaylorGreenParameters
+    dimensions = (2, 3)
 
     def apply(self, fields: dict[str, np.ndarray], fluid: np.ndarray, ctx: SceneContext, eos: EOSPlugin) -> None:
         p = self.params

@@ -1,25 +1,32 @@
-"""Smoothing length from density (Benz 1990; review section 2.3): h_i = h0 (rho0 / rho_i)^(1/D).
+"""Smoothing length from each particle's own mass and density (Benz 1990; in this form e.g.
+Price 2012, J. Comput. Phys. 231, h = h_fact (m / rho)^(1/D); review section 2.3):
+h_i = min(h_factor (m_i / rho_i)^(1/D), h_max).
 
-Keeps the number of neighbours within the support constant as the fluid expands or is
-compressed (h follows the particle spacing (m / rho)^(1/D)). Evaluated after the density and
-before the equation of state each evaluation; wall particles keep h0.
+(m_i / rho_i)^(1/D) is the particle's spacing, so h keeps the number of neighbours within the
+support constant as the fluid expands or is compressed. At the start m_i = rho_block dx_block^D
+(simulation's ``_set_block_states``), so h_i = h_factor dx_block for every block, whatever the
+scene's rho0: the form depends on nothing but the particle (h0 (rho0 / rho)^(1/D) with the
+scene's h0 and rho0 gave a 1D gas block at rho = 0.5 in a scene left at rho0 = 1000 h = 2000 dx,
+issue 35). h_max bounds it (``VariableSmoothingParameters``). Evaluated after the density and
+before the equation of state each evaluation; wall particles keep their h.
 """
 from __future__ import annotations
 
+import numpy as np
 from numba import njit
 
 from sphfw.particles import FLUID
-from sphfw.plugin import SceneContext, SmoothingLengthPlugin, Term
+from sphfw.plugin import FieldSpec, SceneContext, SmoothingLengthPlugin, Term
 
-from ._pair_average import VariableSmoothingParameters
+from ._pair_average import H_MAX_FIELD, VariableSmoothingParameters, h_max_field, set_h_max
 
 
 @njit(inline="always")
-def smoothing_length(i, rho, h, kind, params):  # type: ignore[no-untyped-def]
-    h0, rho0, inverse_dimension = params
+def smoothing_length(i, rho, m, h, h_max, kind, params):  # type: ignore[no-untyped-def]
+    h_factor, inverse_dimension = params
     if kind[i] != FLUID:
         return (h[i],)
-    return (h0 * (rho0 / rho[i]) ** inverse_dimension,)
+    return (min(h_factor * (m[i] / rho[i]) ** inverse_dimension, h_max[i]),)
 
 
 class BenzDensity(SmoothingLengthPlugin):
@@ -27,7 +34,14 @@ class BenzDensity(SmoothingLengthPlugin):
     Parameters = VariableSmoothingParameters
 
     def terms(self) -> list[Term]:
-        return [Term(stage="particle", func=smoothing_length, reads=("rho", "h", "kind"), writes=("h",))]
+        return [Term(stage="particle", func=smoothing_length, reads=("rho", "m", "h", H_MAX_FIELD, "kind"),
+                     writes=("h",))]
+
+    def auxiliary_fields(self) -> list[FieldSpec]:
+        return [h_max_field()]
 
     def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        return (ctx.h, ctx.rho0, 1.0 / ctx.dimension)
+        return (ctx.h / ctx.dx, 1.0 / ctx.dimension)  # the kernel's h_factor: ctx.h = h_factor scene.dx
+
+    def start(self, fields: dict[str, np.ndarray], ctx: SceneContext) -> None:
+        set_h_max(self.params, fields, ctx)  # type: ignore[arg-type]
