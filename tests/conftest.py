@@ -16,18 +16,15 @@ DATA = Path(sphfw_std.__file__).resolve().parent / "data"  # shipped with the me
 
 
 def pytest_configure(config: pytest.Config) -> None:
-    """Under pytest-xdist, share the cores among the workers: each worker's parallel loops (and
-    its subprocesses') use its share of numba's threads, so that two workers on two cores do not
-    contend."""
+    """Under pytest-xdist, share the cores among the workers: each worker's parallel loops use
+    its share of numba's threads, so that two workers on two cores do not contend. (Setting
+    NUMBA_NUM_THREADS for the workers' subprocesses is no option: numba re-reads its environment
+    when it compiles and refuses a new thread count once its threads run.)"""
     workers = os.environ.get("PYTEST_XDIST_WORKER_COUNT")
     if workers:
         import numba
 
-        share = max(1, numba.config.NUMBA_NUM_THREADS // int(workers))
-        numba.set_num_threads(share)
-        # the runs a test starts as subprocesses get the same share: with one thread each they
-        # load the serial passes the in-process tests compiled instead of compiling threaded ones
-        os.environ["NUMBA_NUM_THREADS"] = str(share)
+        numba.set_num_threads(max(1, numba.config.NUMBA_NUM_THREADS // int(workers)))
 
 
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:

@@ -14,6 +14,7 @@ from sphfw.config import ResolvedConfig, resolve
 from sphfw.io import read_snapshot
 from sphfw.neighbours import all_pairs
 from sphfw.particles import FLUID
+from sphfw.riemann import solution
 from sphfw.simulation import Simulation
 
 
@@ -194,3 +195,20 @@ class FailingWrites:
 
                 handle.write = write
         return handle
+
+
+def shock_tube_l1(sim: Simulation, t: float, x0: float, left: tuple[float, float, float],
+                  right: tuple[float, float, float], gamma: float, u_star: float,
+                  window: tuple[float, float] = (0.1, 0.9)) -> dict[str, float]:
+    """Mean absolute errors of a 1D shock tube against the exact Riemann solution (Toro 1999,
+    ch. 4) over the particles in ``window`` (as PySPH's shock-tube examples report them):
+    density and pressure relative to the left state's, velocity to the contact speed u*."""
+    f = sim.state.fields
+    x = f["x"][:, 0]
+    inside = (x >= window[0]) & (x <= window[1])
+    rho, u, p = solution(x[inside], t, x0, left, right, gamma)
+    return {
+        "density": float(np.abs(f["rho"][inside] - rho).mean() / left[0]),
+        "velocity": float(np.abs(f["v"][inside, 0] - u).mean() / u_star),
+        "pressure": float(np.abs(f["p"][inside] - p).mean() / left[2]),
+    }

@@ -78,9 +78,8 @@ def test_each_check_stops_a_run_that_trips_it(tmp_path: Path, check: str, config
     assert_stopped_by(check, done, tmp_path, *words)
 
 
-def test_a_non_finite_value_stops_the_run(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    """No config makes a NaN without something else failing first (the neighbour search sees
-    particles fly away), so one is put into a particle's velocity after the tenth step."""
+def poison_a_velocity_after_step_ten(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Put a NaN into particle 7's velocity after the tenth step of every run."""
     advance = Simulation.advance
 
     def poisoned(sim: Simulation, t_stop: float = np.inf) -> float:
@@ -89,6 +88,12 @@ def test_a_non_finite_value_stops_the_run(tmp_path: Path, monkeypatch: pytest.Mo
         return advance(sim, t_stop)
 
     monkeypatch.setattr(Simulation, "advance", poisoned)
+
+
+def test_a_non_finite_value_stops_the_run(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """No config makes a NaN without something else failing first (the neighbour search sees
+    particles fly away), so one is put into a particle's velocity after the tenth step."""
+    poison_a_velocity_after_step_ten(monkeypatch)
     cfg = sphfw.load_config(TANK, ["scene.dx=0.1", "output.every=0.001", "run.progress=false"])
     # within the step the NaN velocity moves its particle to NaN, and the pair loop passes it on
     with pytest.raises(InstabilityError, match=r"check 'finite' failed at step 11, t = .* s: non-finite x for \d+ "
@@ -191,14 +196,7 @@ def test_a_snapshot_with_a_nan_is_never_written() -> None:
 
 
 def test_a_run_with_finite_warn_stops_before_writing_nan(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    advance = Simulation.advance
-
-    def poisoned(sim: Simulation, t_stop: float = np.inf) -> float:
-        if sim.state.step == 10:
-            sim.state.fields["v"][7, 1] = np.nan
-        return advance(sim, t_stop)
-
-    monkeypatch.setattr(Simulation, "advance", poisoned)
+    poison_a_velocity_after_step_ten(monkeypatch)
     cfg = sphfw.load_config(TANK, ["scene.dx=0.1", "output.every=0.01", "run.progress=false",
                                    "run.health.finite.action=warn"])
     with pytest.raises(InstabilityError, match=r"check 'finite' failed .* in the snapshot about to be written"):

@@ -9,10 +9,10 @@ from typing import Any
 import numpy as np
 import pytest
 from conftest import CONFIGS, load_yaml
-from helpers import simulation
+from helpers import shock_tube_l1, simulation
 
 from sphfw.particles import FLUID
-from sphfw.riemann import solution, star_state
+from sphfw.riemann import star_state
 from sphfw.simulation import Simulation
 
 LEFT, RIGHT, GAMMA, X0, T = (0.445, 0.698, 3.528), (0.5, 0.0, 0.571), 1.4, 0.5, 0.14
@@ -51,17 +51,7 @@ def run(data: dict[str, Any]) -> tuple[Simulation, float, float]:
 
 
 def l1_errors(sim: Simulation) -> dict[str, float]:
-    """Mean absolute errors over the particles in 0.1 <= x <= 0.9, as the Sod test and the
-    shock_tube_l1 metric: density and pressure relative to the left state's, velocity to u*."""
-    f = sim.state.fields
-    x = f["x"][:, 0]
-    inside = (x >= WINDOW[0]) & (x <= WINDOW[1])
-    rho, u, p = solution(x[inside], T, X0, LEFT, RIGHT, GAMMA)
-    return {
-        "density": float(np.abs(f["rho"][inside] - rho).mean() / LEFT[0]),
-        "velocity": float(np.abs(f["v"][inside, 0] - u).mean() / U_STAR),
-        "pressure": float(np.abs(f["p"][inside] - p).mean() / LEFT[2]),
-    }
+    return shock_tube_l1(sim, T, X0, LEFT, RIGHT, GAMMA, U_STAR, WINDOW)
 
 
 @pytest.fixture(scope="module")

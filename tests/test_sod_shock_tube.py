@@ -4,10 +4,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from conftest import CONFIGS, load_yaml
-from helpers import simulation
+from helpers import shock_tube_l1, simulation
 
 from sphfw.particles import FLUID
-from sphfw.riemann import solution
 from sphfw.simulation import Simulation
 
 LEFT, RIGHT, GAMMA, X0, T = (1.0, 0.0, 1.0), (0.125, 0.0, 0.1), 1.4, 0.5, 0.2
@@ -21,18 +20,7 @@ def total_energy(sim: Simulation) -> float:
 
 
 def l1_errors(sim: Simulation) -> dict[str, float]:
-    """Mean absolute errors over the particles in 0.1 <= x <= 0.9 (as PySPH's shock-tube
-    examples report them), scaled as the issue states: density and pressure by the left state's
-    values (1), velocity by the contact speed u*."""
-    f = sim.state.fields
-    x = f["x"][:, 0]
-    inside = (x >= WINDOW[0]) & (x <= WINDOW[1])
-    rho, u, p = solution(x[inside], T, X0, LEFT, RIGHT, GAMMA)
-    return {
-        "density": float(np.abs(f["rho"][inside] - rho).mean() / LEFT[0]),
-        "velocity": float(np.abs(f["v"][inside, 0] - u).mean() / U_STAR),
-        "pressure": float(np.abs(f["p"][inside] - p).mean() / LEFT[2]),
-    }
+    return shock_tube_l1(sim, T, X0, LEFT, RIGHT, GAMMA, U_STAR, WINDOW)
 
 
 @pytest.fixture(scope="module")

@@ -120,20 +120,18 @@ def test_other_configs_ignore_a_duplicate_or_broken_plugin(clashing_site: Path, 
     assert "blob" not in proc.stderr and "shattered" not in proc.stderr, proc.stderr
 
 
-def test_a_config_naming_a_duplicate_is_refused_naming_both_distributions(clashing_site: Path, tmp_path: Path) -> None:
-    proc = validate(clashing_site, tmp_path, kernel="blob")
+@pytest.mark.parametrize(("section", "message"), [
+    ({"kernel": "blob"}, ("physics.kernel.name: kernel plugin 'blob' is registered twice: by fake-a (fake_a:Blob) "
+                         "and by fake-b (fake_b:Blob); uninstall one of them")),
+    ({"eos": "shattered"}, ("physics.eos.name: eos plugin 'shattered' from fake-broken is installed but failed to "
+                           "load: ImportError: fake_broken needs libshatter")),
+], ids=["duplicate", "broken"])
+def test_a_config_naming_a_duplicate_or_broken_plugin_is_refused_saying_why(
+        clashing_site: Path, tmp_path: Path, section: dict, message: str) -> None:
+    proc = validate(clashing_site, tmp_path, **section)
     assert proc.returncode == 2, proc.stderr
     assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr
-    assert "physics.kernel.name: kernel plugin 'blob' is registered twice: by fake-a (fake_a:Blob) and by " \
-           "fake-b (fake_b:Blob); uninstall one of them" in proc.stderr
-
-
-def test_a_config_naming_a_broken_plugin_is_refused_with_its_import_error(clashing_site: Path, tmp_path: Path) -> None:
-    proc = validate(clashing_site, tmp_path, eos="shattered")
-    assert proc.returncode == 2, proc.stderr
-    assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr
-    assert "physics.eos.name: eos plugin 'shattered' from fake-broken is installed but failed to load: ImportError: " \
-           "fake_broken needs libshatter" in proc.stderr
+    assert message in proc.stderr
 
 
 def test_plugins_lists_everything_and_marks_the_broken_and_the_duplicates(clashing_site: Path) -> None:
