@@ -5,11 +5,12 @@ unstable run, 1 any other failure. Errors print one message on stderr, never a t
 """
 from __future__ import annotations
 
+import contextlib
 import functools
 import json
 import os
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -75,9 +76,22 @@ max_particles_option = click.option(
          "scene.max_particles can lower it, never raise it)")
 
 
-def _limit_particles(max_particles: int | None) -> None:
-    if max_particles is not None:
-        os.environ["SPHFW_MAX_PARTICLES"] = str(max_particles)
+@contextlib.contextmanager
+def _particle_limit(max_particles: int | None) -> Iterator[None]:
+    """SPHFW_MAX_PARTICLES set to ``--max-particles`` for the command (restored after it: the
+    command may run inside a longer process, a test or a notebook)."""
+    if max_particles is None:
+        yield
+        return
+    before = os.environ.get("SPHFW_MAX_PARTICLES")
+    os.environ["SPHFW_MAX_PARTICLES"] = str(max_particles)
+    try:
+        yield
+    finally:
+        if before is None:
+            del os.environ["SPHFW_MAX_PARTICLES"]
+        else:
+            os.environ["SPHFW_MAX_PARTICLES"] = before
 
 
 allow_import_option = click.option(
@@ -112,10 +126,10 @@ def run(config: Path, outdir: Path | None, overrides: tuple[str, ...], progress:
         raise click.UsageError("--resume OUTDIR continues the run in OUTDIR; leave out -o or give the same folder")
     if resume is not None and overwrite:
         raise click.UsageError("--resume continues the run in OUTDIR; --overwrite would delete it")
-    _limit_particles(max_particles)
-    cfg = load_config(config, list(overrides), allow_import)
-    result = run_config(cfg, resume or outdir, progress, resume=resume is not None, handle_signals=True,
-                        overwrite=overwrite)
+    with _particle_limit(max_particles):
+        cfg = load_config(config, list(overrides), allow_import)
+        result = run_config(cfg, resume or outdir, progress, resume=resume is not None, handle_signals=True,
+                            overwrite=overwrite)
     click.echo(
         f"sphfw: {result.steps} steps to t = {result.time:.4g} s, {result.particles} particles, "
         f"{result.particle_steps_per_second / 1e6:.2f} M particle-steps/s "
@@ -166,8 +180,8 @@ def validate(config: Path, overrides: tuple[str, ...], allow_import: bool, max_p
     """Check CONFIG and print it resolved, every default filled in."""
     from .config import load_config
 
-    _limit_particles(max_particles)
-    cfg = load_config(config, list(overrides), allow_import)
+    with _particle_limit(max_particles):
+        cfg = load_config(config, list(overrides), allow_import)
     text = cfg.to_yaml()
     click.echo(text, nl=not text.endswith("\n"))
     click.echo(f"sphfw: {config} is valid", err=True)

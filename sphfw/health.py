@@ -105,14 +105,20 @@ class Health:
         h_factor (m / rho)^(1/D) (h_factor = ctx.h / ctx.dx; m = rho_block dx_block^D, so this is
         each block's h_factor dx_block inside it), with the first evaluation's density: not the h
         of that evaluation, which a wrong smoothing length has already spoilt; and the (max,
-        mean) neighbour count of the fluid after that evaluation."""
+        mean) neighbour count after that evaluation: the largest over every particle, walls
+        included (a lone fluid particle thrown at a wall starts with one neighbour and meets a
+        wall particle's count there), and at least a full stencil's; the mean over the fluid."""
         f = state.fields
         fluid = f["kind"] == FLUID
         with np.errstate(all="ignore"):
             h = self.ctx.h / self.ctx.dx * (f["m"][fluid] / f["rho"][fluid]) ** (1.0 / self.ctx.dimension)
-        nn = state.rates["nn"][fluid] if "nn" in state.rates else np.zeros(0, dtype=np.int64)
+        nn = state.rates["nn"] if "nn" in state.rates else np.zeros(len(fluid), dtype=np.int64)
+        # a force-only wall counts no neighbours of its own: the count of a full stencil bounds
+        # the reference from below, the lattice sites in a cube of side twice the widest shipped
+        # support (3 h), (6 h/dx + 1)^D
+        full_stencil = int((6.0 * self.ctx.h / self.ctx.dx + 1.0) ** self.ctx.dimension)
         return ((float(h.min(initial=np.inf)), float(h.max(initial=0.0))),
-                (int(nn.max(initial=0)), float(nn.mean()) if nn.size else 0.0))
+                (max(int(nn.max(initial=0)), full_stencil), float(nn[fluid].mean()) if fluid.any() else 0.0))
 
     def _energy_reference(self, state: Any) -> tuple[float, float]:
         """E(0) and the scale its growth is measured against: kinetic + gravitational energy
@@ -190,7 +196,7 @@ class Health:
         elif crowded:
             many = fluid & (state.rates["nn"] > counts * nn_hi0)
             self._fire("neighbours", state, f"{int(many.sum())} fluid particles with up to {hi_nn} neighbours, "
-                       f"more than {counts:g} times the start's largest count {start}", many)
+                       f"more than {counts:g} times the start's largest count of any particle {start}", many)
         else:
             few = fluid & (state.rates["nn"] < nn_mean0 / counts)
             self._fire("neighbours", state, f"the fluid's mean neighbour count fell to {mean_nn:.3g}, below the "

@@ -147,15 +147,15 @@ def test_a_runaway_smoothing_length_stops_the_run(tmp_path: Path, monkeypatch: p
 
 
 def test_a_neighbour_count_explosion_stops_the_run(monkeypatch: pytest.MonkeyPatch) -> None:
-    """h three times its start, inside h_ratio = 10, crowds 9 times the neighbours into a 2D
-    particle's support: past neighbour_ratio = 5 (set for the test; the default 10 allows a
-    constant-h gas shock's compression)."""
-    cfg = sphfw.load_config(TANK, ["scene.dx=0.1", "run.progress=false", "run.health.neighbours.neighbour_ratio=5"])
+    """h four times its start, inside h_ratio = 10, crowds a good part of the tank into a
+    2D particle's support: past neighbour_ratio = 2 (set for the test; the default 10 allows a
+    constant-h gas shock's compression) times the reference, a full stencil of (6 h/dx + 1)^2 = 77."""
+    cfg = sphfw.load_config(TANK, ["scene.dx=0.05", "run.progress=false", "run.health.neighbours.neighbour_ratio=2"])
     sim = Simulation.from_config(cfg)
     sim.advance()
-    sim.state.fields["h"] *= 3.0
+    sim.state.fields["h"] *= 4.0
     with pytest.raises(InstabilityError, match=r"check 'neighbours' failed at step 2, .* fluid particles with up to "
-                                               r"\d+ neighbours, more than 5 times the start's largest count"):
+                                               r"\d+ neighbours, more than 2 times the start's largest count"):
         sim.advance()
 
 

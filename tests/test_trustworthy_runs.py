@@ -105,9 +105,14 @@ def test_without_overwrite_an_earlier_run_is_kept_and_a_foreign_folder_refused(t
 
 # --- 2. a full disk ends the run with one line ------------------------------------------------------
 
+def errors(stderr: str) -> list[str]:
+    """The lines of a run's stderr that are not a health check's first warning."""
+    return [line for line in stderr.strip().splitlines() if not line.startswith("sphfw: warning: check")]
+
+
 def assert_failed_cleanly(result: Result, outdir: Path, snapshots: int) -> None:
     assert result.exit_code == 1, result.output
-    lines = result.stderr.strip().splitlines()
+    lines = errors(result.stderr)
     assert len(lines) == 1 and "Traceback" not in result.output, result.stderr
     assert "No space left on device" in lines[0] and "intact" in lines[0] and "free space" in lines[0]
     assert not list(outdir.rglob(".*.tmp")), "a temporary file was left behind"
@@ -149,7 +154,7 @@ def test_a_real_full_disk_ends_the_run_with_one_line(tmp_path: Path, size: str) 
         proc = subprocess.run([sys.executable, "-m", "sphfw", "run", str(config), "-o", str(disk / "run")],
                               capture_output=True, text=True, timeout=300, check=False)
         assert proc.returncode == 1, proc.stderr
-        assert len(proc.stderr.strip().splitlines()) == 1 and "No space left on device" in proc.stderr
+        assert len(errors(proc.stderr)) == 1 and "No space left on device" in proc.stderr, proc.stderr
         assert not list((disk / "run").rglob(".*.tmp"))
         for path in (disk / "run" / "snapshots").glob("snap_*.h5"):
             with h5py.File(path) as fh:
@@ -251,6 +256,12 @@ def test_an_output_cadence_of_millions_of_snapshots_is_refused(tmp_path: Path) -
     assert raised.exit_code == 0, raised.stderr
 
 
+AS_FROM_A_TERMINAL = [sys.executable, "-c", ("import runpy, signal; signal.signal(signal.SIGINT, "
+                      "signal.default_int_handler); runpy.run_module('sphfw', run_name='__main__')")]
+"""``python -m sphfw`` with Ctrl-C raising KeyboardInterrupt, as in a terminal: pytest-xdist's
+workers ignore SIGINT, a child inherits that, and Python then installs no handler of its own."""
+
+
 # --- 8. an interrupt at any moment ------------------------------------------------------------------
 
 def test_ctrl_c_at_any_moment_prints_one_line_and_exits_130(tmp_path: Path) -> None:
@@ -258,16 +269,17 @@ def test_ctrl_c_at_any_moment_prints_one_line_and_exits_130(tmp_path: Path) -> N
     traceback reached the terminal in its first ~1.5 s, and the resume command it printed
     dropped the run's --set overrides (so that resume was refused)."""
     config = tiny_tank(tmp_path, max_steps=None, t_end=5.0, checkpoint_minutes=None)
-    for delay in (0.4, 1.0, 2.5):
+    # from 1 s on: before that the interpreter may still be starting, before any of sphfw's code
+    for delay in (1.0, 2.5, 5.0):
         outdir = tmp_path / f"run-{delay}"
-        proc = subprocess.Popen([sys.executable, "-m", "sphfw", "run", str(config), "-o", str(outdir),
+        proc = subprocess.Popen([*AS_FROM_A_TERMINAL, "run", str(config), "-o", str(outdir),
                                  "--set", "output.every=0.05"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                 text=True)
         time.sleep(delay)
         proc.send_signal(signal.SIGINT)
         _, stderr = proc.communicate(timeout=120)
         assert proc.returncode == 130, stderr
-        assert "Traceback" not in stderr and len(stderr.strip().splitlines()) == 1, stderr
+        assert "Traceback" not in stderr and len(errors(stderr)) == 1, stderr
         log = (outdir / "run.log").read_text() if (outdir / "run.log").exists() else ""
         assert "failed" not in log and "Traceback" not in log
         if "--resume" in stderr:  # stopped while stepping: the checkpoint resumes with the printed command
