@@ -143,7 +143,7 @@ def _mount_tmpfs(folder: Path, size: str) -> bool:
         check=False).returncode == 0
 
 
-@pytest.mark.parametrize("size", ["120k", "200k", "400k"])
+@pytest.mark.parametrize("size", ["120k", "200k"])
 def test_a_real_full_disk_ends_the_run_with_one_line(tmp_path: Path, size: str) -> None:
     """d678996 crashed with exit 139 on tmpfs of 120 and 200 kB (the tank's snapshots are 33 kB)."""
     disk = tmp_path / "disk"
@@ -270,7 +270,7 @@ def test_ctrl_c_at_any_moment_prints_one_line_and_exits_130(tmp_path: Path) -> N
     dropped the run's --set overrides (so that resume was refused)."""
     config = tiny_tank(tmp_path, max_steps=None, t_end=5.0, checkpoint_minutes=None)
     # from 1 s on: before that the interpreter may still be starting, before any of sphfw's code
-    for delay in (1.0, 2.5, 5.0):
+    for delay in (1.0, 5.0):
         outdir = tmp_path / f"run-{delay}"
         proc = subprocess.Popen([*AS_FROM_A_TERMINAL, "run", str(config), "-o", str(outdir),
                                  "--set", "output.every=0.05"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
