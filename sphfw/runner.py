@@ -161,7 +161,8 @@ def prepare_outdir(outdir: Path, overwrite: bool = False, config: Path | None = 
     try:
         if outdir.exists() and any(outdir.iterdir()):
             if not _is_run_folder(outdir):
-                raise _refuse(outdir, f"is not empty and holds no sphfw run (no {RUN_MARKER} file); choose another -o")
+                raise _refuse(outdir, f"is not empty and holds no sphfw run (no {RUN_MARKER} file); choose another -o "
+                                      "(a run folder from before sphfw marked its runs: move or delete it yourself)")
             if overwrite:
                 _clean_run_folder(outdir, config)
             else:
