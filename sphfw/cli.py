@@ -83,15 +83,18 @@ def _particle_limit(max_particles: int | None) -> Iterator[None]:
     if max_particles is None:
         yield
         return
-    before = os.environ.get("SPHFW_MAX_PARTICLES")
-    os.environ["SPHFW_MAX_PARTICLES"] = str(max_particles)
+    # imported here, not at start-up: the command reads the config next, which imports it anyway
+    from .simulation import PARTICLE_LIMIT_VARIABLE
+
+    before = os.environ.get(PARTICLE_LIMIT_VARIABLE)
+    os.environ[PARTICLE_LIMIT_VARIABLE] = str(max_particles)
     try:
         yield
     finally:
         if before is None:
-            del os.environ["SPHFW_MAX_PARTICLES"]
+            del os.environ[PARTICLE_LIMIT_VARIABLE]
         else:
-            os.environ["SPHFW_MAX_PARTICLES"] = before
+            os.environ[PARTICLE_LIMIT_VARIABLE] = before
 
 
 allow_import_option = click.option(

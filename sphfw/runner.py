@@ -120,7 +120,7 @@ def _clean_run_folder(outdir: Path, config: Path | None) -> None:
     nothing else: the folder and whatever a user put there stay."""
     written = [outdir / name for name in RUN_FILES] + [outdir / RUN_MARKER]
     written += [p for pattern in SNAPSHOT_FILES for p in (outdir / "snapshots").glob(pattern)]
-    written += [p for p in outdir.glob(".*.tmp")]
+    written += list(outdir.glob(".*.tmp"))
     if config is not None and any(p.exists() and p.resolve() == config.resolve() for p in written):
         raise _refuse(outdir, f"holds the config being run ({config}), which --overwrite would delete; copy it "
                               "elsewhere and run the copy")
@@ -259,9 +259,11 @@ class _ProgressLines:
     """Progress where stderr is no terminal (a log file, a pipe, a batch job): one line every
     ``every`` seconds of wall time and one at the end, instead of a bar's carriage returns."""
 
-    def __init__(self, t_end: float, every: float = 10.0, stream: Any = None, silent: bool = False) -> None:
-        self.t_end, self.every, self.silent = t_end, every, silent
-        self.stream = stream or sys.stderr
+    every = 10.0
+    """Wall-clock seconds between two lines."""
+
+    def __init__(self, t_end: float, silent: bool = False) -> None:
+        self.t_end, self.silent = t_end, silent
         self.last = wallclock.monotonic()
         self.line = ""
 
@@ -269,11 +271,11 @@ class _ProgressLines:
         self.line = f"sphfw: t = {time:.4g} of {self.t_end:.4g} s, step {step}, {steps_per_second:.0f} steps/s"
         if not self.silent and wallclock.monotonic() - self.last >= self.every:
             self.last = wallclock.monotonic()
-            print(self.line, file=self.stream, flush=True)
+            print(self.line, file=sys.stderr, flush=True)
 
     def close(self) -> None:
         if not self.silent and self.line:
-            print(self.line, file=self.stream, flush=True)
+            print(self.line, file=sys.stderr, flush=True)
 
 
 def _progress(show: bool, time: float, t_end: float) -> _ProgressBar | _ProgressLines:
@@ -410,44 +412,40 @@ def _run(sim: Simulation, outdir: Path, show_progress: bool, compile_seconds: fl
     t_end, every = cfg.run.t_end, cfg.output.every
     output = _Output(outdir, attrs, books or RunBookkeeping([], [], every), probes, cfg.output.probe_every or every,
                      sim.health)
-    if books is None:
-        probes.warn_near_walls(sim)
-        output.sample_probes(sim)
-        with _failure_dumped(outdir, state, output.books):
-            output.snapshot(state, sim.diagnostics(0.0))
-    checkpoints = _Checkpoints(outdir / CHECKPOINT_FILE, cfg.run.checkpoint_minutes, cfg.to_yaml())
-    max_steps = cfg.run.max_steps or sys.maxsize
-    start = wallclock.perf_counter() - output.books.wall_seconds
-    bar = _progress(show_progress, state.time, t_end)
-    try:
-        while state.time < t_end * (1 - 1e-12) and state.step < max_steps:
-            sim.advance(min(t_end, output.books.next_output))  # land on output times exactly
-            if state.step % 50 == 0:
-                bar.show(state.time, state.step, state.step / (wallclock.perf_counter() - start))
+    with _failure_dumped(outdir, state, output.books):  # whatever went unstable: the start, a step, the end
+        if books is None:
+            probes.warn_near_walls(sim)
             output.sample_probes(sim)
-            if state.time >= output.books.next_output * (1 - 1e-9):
-                output.snapshot(state, sim.diagnostics(wallclock.perf_counter() - start))
-                output.books.next_output += every
-            output.books.wall_seconds = wallclock.perf_counter() - start
-            stop = signals is not None and signals.received is not None
-            if checkpoints.maybe_write(sim, output.books, stop) and stop:
-                assert signals is not None and signals.received is not None
-                raise _interrupted(signals.received, sim, outdir)
-        bar.show(state.time, state.step, state.step / (wallclock.perf_counter() - start))
-    except InstabilityError:
-        _dump_failure(outdir, state, output.books)
-        raise
-    finally:
-        bar.close()
-        # diagnostics so far are kept whatever stopped the run; if their write fails too, the
-        # first error is the one to report
-        with contextlib.suppress(OutputError) if sys.exc_info()[0] is not None else contextlib.nullcontext():
-            output.flush()
-    step_seconds = wallclock.perf_counter() - start
-    if sim.health is not None:
-        sim.health.summary()
-    if output.books.snapshots[-1][0] < state.time:
-        with _failure_dumped(outdir, state, output.books):
+            output.snapshot(state, sim.diagnostics(0.0))
+        checkpoints = _Checkpoints(outdir / CHECKPOINT_FILE, cfg.run.checkpoint_minutes, cfg.to_yaml())
+        max_steps = cfg.run.max_steps or sys.maxsize
+        start = wallclock.perf_counter() - output.books.wall_seconds
+        bar = _progress(show_progress, state.time, t_end)
+        try:
+            while state.time < t_end * (1 - 1e-12) and state.step < max_steps:
+                sim.advance(min(t_end, output.books.next_output))  # land on output times exactly
+                if state.step % 50 == 0:
+                    bar.show(state.time, state.step, state.step / (wallclock.perf_counter() - start))
+                output.sample_probes(sim)
+                if state.time >= output.books.next_output * (1 - 1e-9):
+                    output.snapshot(state, sim.diagnostics(wallclock.perf_counter() - start))
+                    output.books.next_output += every
+                output.books.wall_seconds = wallclock.perf_counter() - start
+                stop = signals is not None and signals.received is not None
+                if checkpoints.maybe_write(sim, output.books, stop) and stop:
+                    assert signals is not None and signals.received is not None
+                    raise _interrupted(signals.received, sim, outdir)
+            bar.show(state.time, state.step, state.step / (wallclock.perf_counter() - start))
+        finally:
+            bar.close()
+            # diagnostics so far are kept whatever stopped the run; if their write fails too, the
+            # first error is the one to report
+            with contextlib.suppress(OutputError) if sys.exc_info()[0] is not None else contextlib.nullcontext():
+                output.flush()
+        step_seconds = wallclock.perf_counter() - start
+        if sim.health is not None:
+            sim.health.summary()
+        if output.books.snapshots[-1][0] < state.time:
             output.snapshot(state, sim.diagnostics(step_seconds))
     result = RunResult(outdir, state.step, state.time, compile_seconds, step_seconds, state.n,
                        len(output.books.snapshots), sim.health.summary_line() if sim.health is not None else None)
@@ -456,18 +454,14 @@ def _run(sim: Simulation, outdir: Path, show_progress: bool, compile_seconds: fl
     return result
 
 
-def _dump_failure(outdir: Path, state: Any, books: RunBookkeeping) -> None:
-    """The state at which a run went unstable, in ``failure_state.h5`` beside its snapshots."""
-    with _writing(outdir / "failure_state.h5", books):
-        write_snapshot(outdir / "failure_state.h5", state.fields, state.time, state.step)
-
-
 @contextlib.contextmanager
 def _failure_dumped(outdir: Path, state: Any, books: RunBookkeeping) -> Iterator[None]:
+    """On an InstabilityError, the state at which the run went unstable in ``failure_state.h5``."""
     try:
         yield
     except InstabilityError:
-        _dump_failure(outdir, state, books)
+        with _writing(outdir / "failure_state.h5", books):
+            write_snapshot(outdir / "failure_state.h5", state.fields, state.time, state.step)
         raise
 
 
