@@ -3,6 +3,12 @@
 ``outer``, ``scaled``, ``combined``, ``row`` and ``pair_matrix_product`` return tuples whose length follows the arguments' lengths, fixed when
 numba compiles a pass for one dimension; they let a sum term return a vector or a flattened
 matrix contribution without allocating.
+
+They are plain ``@njit`` functions and overloads, not ``inline="always"``: LLVM inlines these
+few float operations into the pair loop anyway (the shipped configs' states are the same to the
+last bit either way, benchmarks/state_regression.py), while numba's own IR inlining re-typed
+them at every call and made a 3D scheme with kernel gradient correction and SPS compile in 75 s
+instead of 12 s (serial build, measured). Terms that take arrays keep ``inline="always"``.
 """
 from __future__ import annotations
 
@@ -13,7 +19,7 @@ from numba import njit, types
 from numba.extending import overload
 
 
-@njit(inline="always")
+@njit
 def dot(a, b):  # type: ignore[no-untyped-def]
     """Euclidean inner product of two equal-length tuples."""
     s = 0.0
@@ -39,14 +45,14 @@ def _compiled_tuple_function(args: str, entries: list[str]) -> Any:
     return namespace["impl"]
 
 
-@overload(outer, inline="always")
+@overload(outer)
 def _outer(a, b):  # type: ignore[no-untyped-def]
     if isinstance(a, types.BaseTuple) and isinstance(b, types.BaseTuple):
         return _compiled_tuple_function("a, b", [f"a[{i}] * b[{j}]" for i in range(len(a)) for j in range(len(b))])
     return None
 
 
-@overload(scaled, inline="always")
+@overload(scaled)
 def _scaled(a, s):  # type: ignore[no-untyped-def]
     if isinstance(a, types.BaseTuple):
         return _compiled_tuple_function("a, s", [f"a[{i}] * s" for i in range(len(a))])
@@ -58,14 +64,14 @@ def row(a: np.ndarray, j: int, like: tuple[float, ...]) -> tuple[float, ...]:
     return tuple(a[j, d] for d in range(len(like)))
 
 
-@overload(row, inline="always")
+@overload(row)
 def _row(a, j, like):  # type: ignore[no-untyped-def]
     if isinstance(like, types.BaseTuple):
         return _compiled_tuple_function("a, j, like", [f"a[j, {d}]" for d in range(len(like))])
     return None
 
 
-@njit(inline="always")
+@njit
 def padded_row(a, j):  # type: ignore[no-untyped-def]
     """Row j of an (N, D) array as a 3-tuple, zero beyond D: a vector for particle terms, which
     have no D-tuple to take the length from (the generated code writes the first D entries)."""
@@ -78,7 +84,7 @@ def combined(a: tuple[float, ...], b: tuple[float, ...], s: float) -> tuple[floa
     return tuple(x + s * y for x, y in zip(a, b))
 
 
-@overload(combined, inline="always")
+@overload(combined)
 def _combined(a, b, s):  # type: ignore[no-untyped-def]
     if isinstance(a, types.BaseTuple) and isinstance(b, types.BaseTuple) and len(a) == len(b):
         return _compiled_tuple_function("a, b, s", [f"a[{i}] + s * b[{i}]" for i in range(len(a))])
@@ -92,7 +98,7 @@ def pair_matrix_product(a: np.ndarray, i: int, j: int, wi: float, wj: float, g: 
     return tuple(sum((wi * a[i, r, c] + wj * a[j, r, c]) * g[c] for c in range(d)) for r in range(d))
 
 
-@overload(pair_matrix_product, inline="always")
+@overload(pair_matrix_product)
 def _pair_matrix_product(a, i, j, wi, wj, g):  # type: ignore[no-untyped-def]
     if isinstance(g, types.BaseTuple):
         d = len(g)
@@ -101,7 +107,7 @@ def _pair_matrix_product(a, i, j, wi, wj, g):  # type: ignore[no-untyped-def]
     return None
 
 
-@njit(inline="always")
+@njit
 def _padded(a, b, n, r, c):  # type: ignore[no-untyped-def]
     """Entry (r, c) of a embedded in the 4 x 4 identity (c == 4: entry r of b, padded with 0)."""
     if c == 4:
@@ -111,7 +117,7 @@ def _padded(a, b, n, r, c):  # type: ignore[no-untyped-def]
     return 1.0 if r == c else 0.0
 
 
-@njit(inline="always")
+@njit
 def _det4(m00, m01, m02, m03, m10, m11, m12, m13, m20, m21, m22, m23, m30, m31, m32, m33):  # type: ignore[no-untyped-def]
     """Determinant of a 4 x 4 matrix by the Laplace expansion over the 2 x 2 minors of its
     first two and last two rows."""
@@ -130,7 +136,7 @@ def _det4(m00, m01, m02, m03, m10, m11, m12, m13, m20, m21, m22, m23, m30, m31, 
     return s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0
 
 
-@njit(inline="always")
+@njit
 def _det_with_column(a, b, n, k):  # type: ignore[no-untyped-def]
     """det of the padded 4 x 4 matrix with column k replaced by b (k = 4: none replaced)."""
     c0, c1, c2, c3 = (4 if k == 0 else 0), (4 if k == 1 else 1), (4 if k == 2 else 2), (4 if k == 3 else 3)

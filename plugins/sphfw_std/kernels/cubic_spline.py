@@ -19,7 +19,7 @@ from sphfw.plugin import KernelPlugin, Parameters
 NORMALISATION = {1: 2.0 / 3.0, 2: 10.0 / (7.0 * math.pi), 3: 1.0 / math.pi}
 
 
-@njit(inline="always")
+@njit
 def shape(q, dim):  # type: ignore[no-untyped-def]
     if q < 1.0:
         return 1.0 - 1.5 * q * q + 0.75 * q * q * q
@@ -29,7 +29,7 @@ def shape(q, dim):  # type: ignore[no-untyped-def]
     return 0.0
 
 
-@njit(inline="always")
+@njit
 def dshape(q, dim):  # type: ignore[no-untyped-def]
     if q < 1.0:
         return -3.0 * q + 2.25 * q * q
@@ -39,7 +39,7 @@ def dshape(q, dim):  # type: ignore[no-untyped-def]
     return 0.0
 
 
-@njit(inline="always")
+@njit
 def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     if q < 1.0:
         return -3.0 + 2.25 * q

@@ -34,21 +34,21 @@ NORMALISATION = {
 }
 
 
-@njit(inline="always")
+@njit
 def shape(q, dim):  # type: ignore[no-untyped-def]
     if q >= 3.0:
         return 0.0
     return math.exp(-q * q) - FLOOR
 
 
-@njit(inline="always")
+@njit
 def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     if q >= 3.0:
         return 0.0
     return -2.0 * math.exp(-q * q)
 
 
-@njit(inline="always")
+@njit
 def dshape(q, dim):  # type: ignore[no-untyped-def]
     return q * dshape_over_q(q, dim)
 

@@ -27,7 +27,7 @@ from sphfw.plugin import KernelPlugin, Parameters
 NORMALISATION = {1: 5.0 / 8.0, 2: 5.0 / (4.0 * math.pi), 3: 105.0 / (128.0 * math.pi)}
 
 
-@njit(inline="always")
+@njit
 def shape(q, dim):  # type: ignore[no-untyped-def]
     if q >= 2.0:
         return 0.0
@@ -35,7 +35,7 @@ def shape(q, dim):  # type: ignore[no-untyped-def]
     return (1.0 + 1.5 * q) * t * t * t
 
 
-@njit(inline="always")
+@njit
 def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     if q >= 2.0:
         return 0.0
@@ -43,7 +43,7 @@ def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     return -3.0 * t * t
 
 
-@njit(inline="always")
+@njit
 def dshape(q, dim):  # type: ignore[no-untyped-def]
     return q * dshape_over_q(q, dim)
 

@@ -27,7 +27,7 @@ from sphfw.plugin import KernelPlugin, Parameters
 NORMALISATION = {1: 1.0 / 120.0, 2: 7.0 / (478.0 * math.pi), 3: 1.0 / (120.0 * math.pi)}
 
 
-@njit(inline="always")
+@njit
 def shape(q, dim):  # type: ignore[no-untyped-def]
     if q >= 3.0:
         return 0.0
@@ -42,7 +42,7 @@ def shape(q, dim):  # type: ignore[no-untyped-def]
     return w
 
 
-@njit(inline="always")
+@njit
 def dshape(q, dim):  # type: ignore[no-untyped-def]
     if q >= 3.0:
         return 0.0

@@ -20,7 +20,7 @@ from sphfw.plugin import KernelPlugin, Parameters
 NORMALISATION = {1: 5.0 / 8.0, 2: 7.0 / (4.0 * math.pi), 3: 21.0 / (16.0 * math.pi)}
 
 
-@njit(inline="always")
+@njit
 def shape(q, dim):  # type: ignore[no-untyped-def]
     if q >= 2.0:
         return 0.0
@@ -30,7 +30,7 @@ def shape(q, dim):  # type: ignore[no-untyped-def]
     return t * t * t * t * (2.0 * q + 1.0)
 
 
-@njit(inline="always")
+@njit
 def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     if q >= 2.0:
         return 0.0
@@ -40,7 +40,7 @@ def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     return -5.0 * t * t * t
 
 
-@njit(inline="always")
+@njit
 def dshape(q, dim):  # type: ignore[no-untyped-def]
     return q * dshape_over_q(q, dim)
 

@@ -25,7 +25,7 @@ from sphfw.plugin import KernelPlugin, Parameters
 NORMALISATION = {1: 3.0 / 4.0, 2: 9.0 / (4.0 * math.pi), 3: 495.0 / (256.0 * math.pi)}
 
 
-@njit(inline="always")
+@njit
 def shape(q, dim):  # type: ignore[no-untyped-def]
     if q >= 2.0:
         return 0.0
@@ -37,7 +37,7 @@ def shape(q, dim):  # type: ignore[no-untyped-def]
     return t2 * t2 * t2 * (1.0 + 6.0 * s + (35.0 / 3.0) * s * s)
 
 
-@njit(inline="always")
+@njit
 def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     if q >= 2.0:
         return 0.0
@@ -49,7 +49,7 @@ def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     return -(14.0 / 3.0) * (1.0 + 5.0 * s) * t2 * t2 * t
 
 
-@njit(inline="always")
+@njit
 def dshape(q, dim):  # type: ignore[no-untyped-def]
     return q * dshape_over_q(q, dim)
 

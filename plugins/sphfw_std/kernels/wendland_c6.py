@@ -26,7 +26,7 @@ from sphfw.plugin import KernelPlugin, Parameters
 NORMALISATION = {1: 55.0 / 64.0, 2: 39.0 / (14.0 * math.pi), 3: 1365.0 / (512.0 * math.pi)}
 
 
-@njit(inline="always")
+@njit
 def shape(q, dim):  # type: ignore[no-untyped-def]
     if q >= 2.0:
         return 0.0
@@ -39,7 +39,7 @@ def shape(q, dim):  # type: ignore[no-untyped-def]
     return t4 * t4 * (1.0 + s * (8.0 + s * (25.0 + 32.0 * s)))
 
 
-@njit(inline="always")
+@njit
 def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     if q >= 2.0:
         return 0.0
@@ -52,7 +52,7 @@ def dshape_over_q(q, dim):  # type: ignore[no-untyped-def]
     return -5.5 * (1.0 + s * (7.0 + 16.0 * s)) * t4 * t2 * t
 
 
-@njit(inline="always")
+@njit
 def dshape(q, dim):  # type: ignore[no-untyped-def]
     return q * dshape_over_q(q, dim)
 

@@ -40,7 +40,7 @@ NORMALISATION = {1: 1.0 / 24.0, 2: 96.0 / (1199.0 * math.pi), 3: 1.0 / (20.0 * m
 # shape and dshape are compiled into sphfw's pair loops: module-level @njit functions of (q, dim).
 # dim is a compile-time constant there, so a kernel whose formula depends on the dimension
 # (as Wendland's do) can branch on it at no cost.
-@njit(inline="always")
+@njit
 def shape(q, dim):  # type: ignore[no-untyped-def]
     if q >= SUPPORT:
         return 0.0
@@ -55,7 +55,7 @@ def shape(q, dim):  # type: ignore[no-untyped-def]
     return f
 
 
-@njit(inline="always")
+@njit
 def dshape(q, dim):  # type: ignore[no-untyped-def]
     if q >= SUPPORT:
         return 0.0
