@@ -29,9 +29,11 @@ def pytest_configure(config: pytest.Config) -> None:
 
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
     """Files holding slow-marked tests run first. ``--dist loadfile`` hands whole files to the
-    workers in collection order, so a long file collected last (test_wave_flume.py, alphabetically)
-    keeps one worker busy after the other has run out of files; longest first leaves the short
-    files to fill the end. The sort is stable: each file keeps its own order."""
+    workers in collection order (``--no-loadscope-reorder``: xdist's default order, most tests
+    first, ran the cavity, lock-exchange and Taylor-Green files last, on one worker, while the
+    other had run out: 1,232 against 1,158 s of tests, measured), so a long file collected last
+    keeps one worker busy after the other is idle; longest first leaves the short files to fill
+    the end. The sort is stable: each file keeps its own order."""
     slow = {item.path for item in items if item.get_closest_marker("slow")}
     items.sort(key=lambda item: item.path not in slow)
 

@@ -91,6 +91,7 @@ def assert_output_readable(outdir: Path) -> None:
         ds.load()
 
 
+@pytest.mark.slow
 def test_ten_sigkills_at_random_moments_lose_nothing_and_the_run_ends_as_if_never_stopped(
         unstopped: Path, tmp_path: Path) -> None:
     """Issue 12, acceptance 3: each time, the run (fresh, then resumed) is killed at a random

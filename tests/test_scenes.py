@@ -3,11 +3,11 @@ hitting a wall (Wagner's wetted width) and the discharge into a basin at rest (S
 from __future__ import annotations
 
 import numpy as np
-from conftest import CONFIGS
 import pytest
+from conftest import CONFIGS
+from sphfw_std.theory.measures import stoker_bore, surface_front, wetted_half_width
 
 import sphfw
-from sphfw.analysis import stoker_bore, surface_front, wetted_half_width
 from sphfw.particles import FLUID
 
 G = 9.81
@@ -30,6 +30,7 @@ def test_stokers_bore_keeps_mass_and_momentum_across_it() -> None:
     assert h1 < hm < h0
 
 
+@pytest.mark.slow
 def test_discharge_into_a_basin_drives_stokers_bore(tmp_path) -> None:  # type: ignore[no-untyped-def]
     # h0 = 0.25 m, h1 = 0.05 m: S = 1.485 m/s (onto a dry bed the front would run at 2 sqrt(g h0)
     # = 3.13 m/s). The front is the last 2 dx column whose surface is above (h1 + h_m)/2; it is

@@ -224,6 +224,7 @@ def test_a_tank_at_very_coarse_and_very_fine_resolution_stays_at_rest(tmp_path: 
 STEPS = 100_000
 
 
+@pytest.mark.slow
 def test_a_hundred_thousand_steps_conserve_mass_momentum_and_energy(tmp_path: Path) -> None:
     """10^5 symplectic steps of helpers.sound_wave at velocity amplitude 10^-4 c. At this
     amplitude the wave would steepen into a shock only after 1/(((gamma + 1)/2) k u0) = 1100 s,

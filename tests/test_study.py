@@ -45,6 +45,7 @@ def sphfw_study(path: Path, outdir: Path) -> subprocess.CompletedProcess[str]:
                           capture_output=True, text=True, check=False)
 
 
+@pytest.mark.slow
 def test_a_study_runs_its_points_records_failures_and_resumes(tmp_path: Path) -> None:
     path = tmp_path / "study.yaml"
     path.write_text(yaml.safe_dump(STUDY, sort_keys=False))
