@@ -7,8 +7,11 @@ fields themselves, to explain a difference). ``compare`` steps them again and pr
 ``same`` (every field to the last bit) or each differing field with its largest absolute and
 relative difference (when the recorded arrays are at hand); it exits 1 on any difference.
 
-    python benchmarks/state_regression.py record benchmarks/states.json --arrays /tmp/states
-    python benchmarks/state_regression.py compare benchmarks/states.json --arrays /tmp/states
+    python benchmarks/state_regression.py record benchmarks/shipped_states.json --arrays /tmp/states
+    python benchmarks/state_regression.py compare benchmarks/shipped_states.json --arrays /tmp/states
+
+``benchmarks/shipped_states.json`` was recorded at commit 57c6ffa (before the SDK and the theory
+library moved, 2 numba threads, this project's 2-core AMD EPYC machine), 20 steps per config.
 
 Run both on the same machine with the same thread count: the passes give the same bits on any
 number of threads (tests/test_threads.py), but numpy's and the compiler's choice of vector

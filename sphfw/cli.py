@@ -302,7 +302,7 @@ def _scaffold_families() -> list[str]:
 @_reported
 def new_plugin(name: str, family: str, outdir: Path) -> None:
     """Write a ready plugin package NAME/: pyproject.toml with the entry point, the plugin module,
-    a test running the family's shared checks (sphfw.testing), a README and an example config."""
+    a test running the family's shared checks (sphfw.sdk.testing), a README and an example config."""
     from .scaffold import new_plugin as write_package
 
     folder, files = write_package(family, name, outdir)

@@ -1,7 +1,7 @@
 """``sphfw new-plugin``: write a ready plugin package from the templates in ``sphfw/templates``.
 
 The package has a ``pyproject.toml`` with the family's entry point (hatchling build), the plugin
-module under ``src/<name>/``, a test running the family's shared checks (``sphfw.testing``), a
+module under ``src/<name>/``, a test running the family's shared checks (``sphfw.sdk.testing``), a
 README and an example config using the plugin. ``plugins/sphfw_example_kernel/`` in the
 repository is this output for the name ``sphfw_example_kernel`` (tests/test_new_plugin.py
 holds the two equal).

@@ -8,13 +8,13 @@ from typing import Any
 import numpy as np
 from click.testing import CliRunner
 from conftest import CONFIGS, small_tank
+from sphfw_std.theory.riemann import solution
 
 import sphfw
 from sphfw.config import ResolvedConfig, resolve
 from sphfw.io import read_snapshot
 from sphfw.neighbours import all_pairs
 from sphfw.particles import FLUID
-from sphfw.riemann import solution
 from sphfw.simulation import Simulation
 
 

@@ -7,8 +7,8 @@ import collections
 
 from conftest import CONFIGS, load_yaml
 from helpers import simulation
+from sphfw_std.theory.measures import noh_density_error
 
-from sphfw.analysis import noh_density_error
 from sphfw.particles import FLUID
 from sphfw.simulation import Simulation
 

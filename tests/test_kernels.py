@@ -1,6 +1,6 @@
 """Every registered kernel: normalised to 1 in 1D, 2D and 3D, gradient equal to finite differences,
 symmetric in i and j, and consistent to first order inside a lattice (the shared checks of
-sphfw.testing, which third-party kernel packages run too); the built-in kernels' constants are
+sphfw.sdk.testing, which third-party kernel packages run too); the built-in kernels' constants are
 those of their sources."""
 from __future__ import annotations
 
@@ -9,9 +9,9 @@ import math
 
 import pytest
 
-from sphfw import testing
 from sphfw.plugin import KernelPlugin
 from sphfw.registry import get_registry
+from sphfw.sdk import testing
 
 KERNELS = get_registry().names("kernel")
 DIMS = list(testing.DIMENSIONS)

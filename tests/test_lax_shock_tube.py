@@ -10,15 +10,15 @@ import numpy as np
 import pytest
 from conftest import CONFIGS, load_yaml
 from helpers import shock_tube_l1, simulation
+from sphfw_std.theory.riemann import star_state
 
 from sphfw.particles import FLUID
-from sphfw.riemann import star_state
 from sphfw.simulation import Simulation
 
 LEFT, RIGHT, GAMMA, X0, T = (0.445, 0.698, 3.528), (0.5, 0.0, 0.571), 1.4, 0.5, 0.14
 WINDOW = (0.1, 0.9)
 U_STAR = star_state(LEFT, RIGHT, GAMMA)[1]  # 1.5287
-SHOCK = 0.8471  # exact shock position at t = 0.14 (sphfw.riemann: shock speed 2.4793)
+SHOCK = 0.8471  # exact shock position at t = 0.14 (sphfw_std.theory.riemann: shock speed 2.4793)
 RIGHT_SPACING = 0.89  # equal masses: rho_L dx_L = rho_R dx_R, dx_R = 0.445 / 0.5 dx_L
 
 

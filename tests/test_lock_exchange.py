@@ -5,9 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from conftest import CONFIGS
+from sphfw_std.theory.measures import (
+    STANDARD_GRAVITY,
+    benjamin_front_speed,
+    lock_exchange_fronts,
+)
 
 import sphfw
-from sphfw.analysis import STANDARD_GRAVITY, benjamin_front_speed, lock_exchange_fronts
 
 FIT_WINDOW = (0.5, 1.5)
 """After the release's acceleration; the report (docs/scripts/lock_exchange_report.py) fits up to

@@ -9,12 +9,12 @@ import numpy as np
 import pytest
 import xarray as xr
 from conftest import CONFIGS
+from sphfw_std.theory.riemann import solution
 
 import sphfw
 from sphfw.errors import ConfigError
 from sphfw.particles import BOUNDARY, FLUID
 from sphfw.registry import get_registry
-from sphfw.riemann import solution
 
 DAM_BREAK_DATA = "martin_moyce_1952_a2.25in.csv"
 

@@ -161,13 +161,36 @@ def test_core_imports_nothing_from_the_builtin_plugins() -> None:
     assert not offenders
 
 
+def imported_modules(path: Path) -> list[str]:
+    """The modules a file imports (``from x import y`` gives ``x``; relative imports resolved
+    against ``path``'s package are left out: they stay inside it)."""
+    names = []
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Import):
+            names += [a.name for a in node.names]
+        elif isinstance(node, ast.ImportFrom) and node.module and not node.level:
+            names.append(node.module)
+    return names
+
+
+def test_plugins_import_nothing_of_sphfw_but_its_sdk() -> None:
+    """The plugin API is drawn: a built-in plugin (or the example third-party package) uses
+    ``sphfw.sdk`` as any plugin package would, never a core module."""
+    offenders = [f"{path.relative_to(REPO)}: {name}" for path in sorted((REPO / "plugins").rglob("*.py"))
+                 for name in imported_modules(path)
+                 if name.split(".")[0] == "sphfw" and name != "sphfw.sdk" and not name.startswith("sphfw.sdk.")]
+    assert not offenders
+    assert any("sphfw.sdk" in imported_modules(p) for p in (REPO / "plugins").rglob("*.py"))
+
+
 def test_builtin_plugins_are_declared_as_entry_points_in_pyproject() -> None:
     import tomllib
 
     project = tomllib.loads((REPO / "pyproject.toml").read_text())["project"]
     groups = project["entry-points"]
     modules = {p.relative_to(REPO / "plugins").with_suffix("").as_posix().replace("/", ".")
-               for p in (REPO / "plugins" / "sphfw_std").rglob("*.py") if not p.name.startswith("_")}
+               for p in (REPO / "plugins" / "sphfw_std").rglob("*.py")
+               if not p.name.startswith("_") and "theory" not in p.relative_to(REPO / "plugins").parts}
     declared = {value.split(":")[0] for group in groups.values() for value in group.values()}
     assert modules == declared, modules ^ declared
     assert set(groups) == {f"sphfw.{f}" for f in ALL_FAMILIES}

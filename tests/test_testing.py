@@ -1,4 +1,4 @@
-"""sphfw.testing's kernel checks pass for a built-in kernel and catch each kind of broken one
+"""sphfw.sdk.testing's kernel checks pass for a built-in kernel and catch each kind of broken one
 (so the test ``sphfw new-plugin`` writes, which runs them, can fail)."""
 from __future__ import annotations
 
@@ -8,9 +8,9 @@ import pytest
 from numba import njit
 from pydantic import ConfigDict
 
-from sphfw import testing
 from sphfw.plugin import KernelPlugin, Parameters
 from sphfw.registry import get_registry
+from sphfw.sdk import testing
 
 GOOD: type[KernelPlugin] = get_registry().get("kernel", "wendland_c2").cls
 good_shape = GOOD.shape

@@ -7,9 +7,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from conftest import CONFIGS, DATA
+from sphfw_std.theory.measures import hydrostatic_bands
 
 import sphfw
-from sphfw.analysis import hydrostatic_bands
 from sphfw.particles import FLUID
 
 

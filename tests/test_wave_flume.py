@@ -9,9 +9,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from conftest import CONFIGS
+from sphfw_std.theory import waves
 
 import sphfw
-from sphfw import waves
 
 DX = 0.025
 T_END = 6.0

@@ -1,4 +1,4 @@
-"""sphfw.waves: the dispersion relation, the wave-makers' transfer functions and Madsen's
+"""sphfw_std.theory.waves: the dispersion relation, the wave-makers' transfer functions and Madsen's
 second-order piston term, the Stokes second-order surface, the JONSWAP sea, the two-gauge
 reflection analysis, zero-crossing heights and EurOtop's overtopping discharges."""
 from __future__ import annotations
@@ -8,9 +8,8 @@ import warnings
 import numpy as np
 import pytest
 from scipy.integrate import quad
-
-from sphfw import waves
-from sphfw.analysis import STANDARD_GRAVITY as G
+from sphfw_std.theory import waves
+from sphfw_std.theory.measures import STANDARD_GRAVITY as G
 
 DEPTH, PERIOD = 0.5, 1.5
 """A laboratory flume: kh = 1.11, L = 2.83 m."""

@@ -18,9 +18,9 @@ from pathlib import Path
 
 import numpy as np
 import yaml
+from report_run import ROOT, run_or_reuse, save_figure
 
 import sphfw
-from report_run import ROOT, run_or_reuse, save_figure
 
 DATA = ROOT / "plugins" / "sphfw_std" / "data"
 MARTIN_MOYCE = DATA / "martin_moyce_1952_a2.25in.csv"

@@ -36,11 +36,18 @@ from pathlib import Path
 
 import numpy as np
 import yaml
+from dam_break_front import (
+    KOSHIZUKA_OKA,
+    MARTIN_MOYCE,
+    front,
+    read_csv,
+    scales,
+    style_front_axes,
+)
+from report_run import ROOT, run_or_reuse, save_figure
 
 import sphfw
 from sphfw.registry import get_registry
-from dam_break_front import KOSHIZUKA_OKA, MARTIN_MOYCE, front, read_csv, scales, style_front_axes
-from report_run import ROOT, run_or_reuse, save_figure
 
 FLUID = 0
 FLOOR = "physics.eos.pressure_floor=0"

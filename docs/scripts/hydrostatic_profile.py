@@ -3,7 +3,7 @@
 Runs ``configs/hydrostatic_tank_2d.yaml`` (or ``--config``; or reads a finished run folder given
 with ``--run``) and, for the last five snapshots, averages the fluid pressure (kind == 0) over
 bands of 2 dx in z, the last axis, from the bottom up to H - 2 dx (below the top layer of
-particles), as ``tests/test_validation.py`` does (``sphfw.analysis.hydrostatic_bands``). Each
+particles), as ``tests/test_validation.py`` does (``sphfw_std.theory.measures.hydrostatic_bands``). Each
 band's mean pressure is compared with rho0 g (H - z) averaged over the same particles. It also
 prints the extent of the fluid (it must stay inside the surfaces of the tank's walls) and the
 kinetic energy from the run's diagnostics, and plots the profile of the last snapshot and the
@@ -24,9 +24,9 @@ from pathlib import Path
 import numpy as np
 import yaml
 from report_run import run_or_reuse, save_figure
+from sphfw_std.theory.measures import hydrostatic_bands
 
 import sphfw
-from sphfw.analysis import hydrostatic_bands
 
 FLUID = 0
 LAST = 5  # snapshots averaged over, as the test does

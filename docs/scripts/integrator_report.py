@@ -29,9 +29,9 @@ from pathlib import Path
 
 import numpy as np
 from report_run import ROOT, save_figure
+from sphfw_std.theory.measures import noh_density_error
 
 import sphfw
-from sphfw.analysis import noh_density_error
 from sphfw.errors import InstabilityError
 from sphfw.particles import FLUID
 from sphfw.registry import get_registry

@@ -20,9 +20,9 @@ import sys
 
 import numpy as np
 from report_run import run_or_reuse, save_figure
+from sphfw_std.theory import waves
 
 import sphfw
-from sphfw import waves
 
 SEA = ("scene.walls.1.motion={name: jonswap_waves, paddle: piston, significant_height: 0.05, peak_period: 1.2, "
        "depth: 0.25, ramp: 2.4, seed: 0}")

@@ -19,7 +19,6 @@ import math
 from pathlib import Path
 
 import numpy as np
-
 from report_run import save_figure
 
 from sphfw.registry import get_registry

@@ -13,9 +13,13 @@ from __future__ import annotations
 
 import numpy as np
 from report_run import run_or_reuse, save_figure
+from sphfw_std.theory.measures import (
+    STANDARD_GRAVITY,
+    benjamin_front_speed,
+    lock_exchange_fronts,
+)
 
 import sphfw
-from sphfw.analysis import STANDARD_GRAVITY, benjamin_front_speed, lock_exchange_fronts
 
 FIT_WINDOW = (0.5, 2.0)
 SALT = 1

@@ -5,7 +5,7 @@ Runs the scene (or reads a finished run folder given with ``--run``; ``--set`` o
 ``sphfw run``), then reads the volume gauge behind the crest: the volume each wave period adds
 (per metre of crest; the last period cut short by the end of the run), and the mean discharge q
 from the first overtopping to the end, against EurOtop's mean-value formula for a smooth slope (eqs 5.10-5.11) with Hm0 = H and
-Tm-1,0 = T of the paddle (``sphfw.waves.eurotop_discharge_slope``). Plots the collected volume.
+Tm-1,0 = T of the paddle (``sphfw_std.theory.waves.eurotop_discharge_slope``). Plots the collected volume.
 
     python docs/scripts/overtopping_report.py
     python docs/scripts/overtopping_report.py --run runs/seawall_overtopping
@@ -16,9 +16,9 @@ import sys
 
 import numpy as np
 from report_run import run_or_reuse, save_figure
+from sphfw_std.theory import waves
 
 import sphfw
-from sphfw import waves
 
 
 def sea_wall(cfg: sphfw.config.ResolvedConfig) -> tuple[float, float]:

@@ -16,9 +16,9 @@ from pathlib import Path
 
 import numpy as np
 from report_run import ROOT, save_figure
+from sphfw_std.theory.measures import stoker_bore, surface_front, wetted_half_width
 
 import sphfw
-from sphfw.analysis import stoker_bore, surface_front, wetted_half_width
 
 OUT = ROOT / "runs" / "scenes_report"
 FLUID = 0

@@ -17,9 +17,9 @@ import sys
 
 import numpy as np
 from report_run import run_or_reuse, save_figure
+from sphfw_std.theory import waves
 
 import sphfw
-from sphfw import waves
 
 START = 6.0
 """s: the waves have reached the gauges at full height and the reflection from the damping zone

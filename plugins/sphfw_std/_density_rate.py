@@ -1,8 +1,7 @@
 """Check shared by plugins that work on an evolved density (a helper module, not a plugin)."""
 from __future__ import annotations
 
-from sphfw.errors import ConfigError
-from sphfw.plugin import Plugin
+from sphfw.sdk import ConfigError, Plugin, registered_name
 
 
 def check_density_rate(plugins: dict[str, Plugin], family: str, name: str, needs: str) -> None:
@@ -11,16 +10,8 @@ def check_density_rate(plugins: dict[str, Plugin], family: str, name: str, needs
     density = plugins.get("density")
     terms = density.terms() if density is not None else []
     if not any(t.stage == "force" and t.rate_of == "rho" and t.target == "drho" for t in terms):
-        chosen = _registered_name("density", type(density)) if density is not None else "none"
+        chosen = registered_name("density", type(density)) if density is not None else "none"
         raise ConfigError(
             f"physics.{family}: {name} {needs} and needs density: continuity "
             f"(a density plugin whose force term has rate_of rho); density: {chosen} has no density rate"
         )
-
-
-def _registered_name(family: str, cls: type) -> str:
-    """The name a plugin class is registered under (its class name if it is not registered)."""
-    from sphfw.registry import get_registry
-
-    info = get_registry().info_of(family, cls)
-    return info.name if info is not None else cls.__name__

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from numba import njit
 
-from sphfw.vector import dot
+from sphfw.sdk import dot
 
 
 @njit(inline="always")

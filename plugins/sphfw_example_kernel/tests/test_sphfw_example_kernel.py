@@ -1,19 +1,18 @@
-"""sphfw's shared kernel properties (sphfw.testing.check_kernel) for sphfw_example_kernel, and its entry point.
+"""sphfw's shared kernel properties (sphfw.sdk.testing.check_kernel) for sphfw_example_kernel, and its entry point.
 
 Run ``python -m pytest`` in this package's folder once it is installed (``pip install -e .``):
 the tests take the kernel the way sphfw does, through the entry point.
 """
 from __future__ import annotations
 
-from sphfw.plugin import KernelPlugin
-from sphfw.registry import get_registry
-from sphfw.testing import check_kernel
+from sphfw.sdk import KernelPlugin, plugin_class
+from sphfw.sdk.testing import check_kernel
 
 NAME = "sphfw_example_kernel"
 
 
 def kernel_class() -> type[KernelPlugin]:
-    return get_registry().get("kernel", NAME).cls  # type: ignore[return-value]
+    return plugin_class("kernel", NAME)  # type: ignore[return-value]
 
 
 def test_sphfw_finds_the_kernel_through_its_entry_point() -> None:

@@ -17,8 +17,7 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
-from sphfw.errors import ConfigError
-from sphfw.plugin import AbsorptionPlugin, Parameters
+from sphfw.sdk import AbsorptionPlugin, ConfigError, Parameters
 
 
 class DampingZoneParameters(Parameters):

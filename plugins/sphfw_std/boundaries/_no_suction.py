@@ -21,7 +21,7 @@ from __future__ import annotations
 from numba import njit
 from pydantic import Field
 
-from sphfw.plugin import FieldSpec, Parameters, Term
+from sphfw.sdk import FieldSpec, Parameters, Term
 
 TENSION_FIELD = "wall_fluid_tension"
 

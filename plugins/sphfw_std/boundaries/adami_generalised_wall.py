@@ -31,18 +31,22 @@ from typing import Literal
 from numba import njit
 from pydantic import Field
 
-from sphfw.errors import ConfigError
-from sphfw.plugin import (
+from sphfw.sdk import (
     WALL_ACCELERATION_FIELD,
     WALL_VELOCITY_FIELD,
     BoundaryPlugin,
+    ConfigError,
     EOSPlugin,
     FieldSpec,
     Plugin,
     SceneContext,
     Term,
+    combined,
+    dot,
+    padded_row,
+    row,
+    scaled,
 )
-from sphfw.vector import combined, dot, padded_row, row, scaled
 
 from ._no_suction import TENSION_FIELD, NoSuction, floored
 

@@ -26,7 +26,7 @@ from __future__ import annotations
 from numba import njit
 from pydantic import Field
 
-from sphfw.plugin import (
+from sphfw.sdk import (
     BoundaryPlugin,
     EOSPlugin,
     Parameters,

@@ -22,7 +22,7 @@ that has got past the type I row.
 """
 from __future__ import annotations
 
-from sphfw.plugin import SceneContext, Term
+from sphfw.sdk import SceneContext, Term
 
 from .dynamic_particles import DynamicParticles
 from .monaghan_repulsive import (

@@ -40,17 +40,18 @@ from typing import Literal
 from numba import njit
 from pydantic import Field
 
-from sphfw.errors import ConfigError
-from sphfw.plugin import (
+from sphfw.sdk import (
     WALL_VELOCITY_FIELD,
     BoundaryPlugin,
+    ConfigError,
     EOSPlugin,
     FieldSpec,
     Plugin,
     SceneContext,
     Term,
+    row,
+    scaled,
 )
-from sphfw.vector import row, scaled
 
 from ._no_suction import TENSION_FIELD, NoSuction, floored
 

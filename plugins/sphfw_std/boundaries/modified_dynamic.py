@@ -40,9 +40,17 @@ from __future__ import annotations
 
 from numba import njit
 
-from sphfw.errors import ConfigError
-from sphfw.plugin import EOSPlugin, FieldSpec, Plugin, SceneContext, Term
-from sphfw.vector import outer, scaled, solve_small
+from sphfw.sdk import (
+    ConfigError,
+    EOSPlugin,
+    FieldSpec,
+    Plugin,
+    SceneContext,
+    Term,
+    outer,
+    scaled,
+    solve_small,
+)
 
 from .dynamic_particles import DynamicParticles, pressure_from_density
 

@@ -27,7 +27,7 @@ from __future__ import annotations
 from numba import njit
 from pydantic import Field
 
-from sphfw.plugin import BoundaryPlugin, Parameters, SceneContext, Term, WallLayout
+from sphfw.sdk import BoundaryPlugin, Parameters, SceneContext, Term, WallLayout
 
 
 @njit(inline="always")

@@ -20,7 +20,7 @@ from __future__ import annotations
 from numba import njit
 from pydantic import Field, model_validator
 
-from sphfw.plugin import BoundaryPlugin, Parameters, SceneContext, Term
+from sphfw.sdk import BoundaryPlugin, Parameters, SceneContext, Term
 
 
 @njit(inline="always")

@@ -6,8 +6,7 @@ from __future__ import annotations
 
 from numba import njit
 
-from sphfw.plugin import DensityPlugin, Term
-from sphfw.vector import dot
+from sphfw.sdk import DensityPlugin, Term, dot
 
 
 @njit(inline="always")

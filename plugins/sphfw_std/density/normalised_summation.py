@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from numba import njit
 
-from sphfw.plugin import DensityPlugin, FieldSpec, Term
+from sphfw.sdk import DensityPlugin, FieldSpec, Term
 
 from .summation import density
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from numba import njit
 
-from sphfw.plugin import DensityPlugin, Term
+from sphfw.sdk import DensityPlugin, Term
 
 
 @njit(inline="always")

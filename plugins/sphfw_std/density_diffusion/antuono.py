@@ -26,9 +26,16 @@ from typing import ClassVar
 
 from numba import njit
 
-from sphfw.particles import FLUID
-from sphfw.plugin import FieldSpec, SceneContext, Term
-from sphfw.vector import dot, outer, scaled, solve_small
+from sphfw.sdk import (
+    FLUID,
+    FieldSpec,
+    SceneContext,
+    Term,
+    dot,
+    outer,
+    scaled,
+    solve_small,
+)
 
 from .molteni_colagrossi import MolteniColagrossi
 

@@ -37,9 +37,7 @@ from typing import ClassVar
 
 from numba import njit
 
-from sphfw.particles import FLUID
-from sphfw.plugin import SceneContext, Term
-from sphfw.vector import dot
+from sphfw.sdk import FLUID, SceneContext, Term, dot
 
 from .molteni_colagrossi import MolteniColagrossi
 

@@ -30,9 +30,15 @@ from typing import ClassVar
 from numba import njit
 from pydantic import Field
 
-from sphfw.particles import FLUID
-from sphfw.plugin import DensityDiffusionPlugin, Parameters, Plugin, SceneContext, Term
-from sphfw.vector import dot
+from sphfw.sdk import (
+    FLUID,
+    DensityDiffusionPlugin,
+    Parameters,
+    Plugin,
+    SceneContext,
+    Term,
+    dot,
+)
 
 from .._density_rate import check_density_rate
 

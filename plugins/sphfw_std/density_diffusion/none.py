@@ -1,7 +1,7 @@
 """No density diffusion: the continuity density rate as the density plugin gives it."""
 from __future__ import annotations
 
-from sphfw.plugin import DensityDiffusionPlugin
+from sphfw.sdk import DensityDiffusionPlugin
 
 
 class NoDiffusion(DensityDiffusionPlugin):

@@ -18,9 +18,16 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from sphfw.particles import FLUID
-from sphfw.plugin import DensityReinitialisationPlugin, FieldSpec, Plugin, Term
-from sphfw.vector import outer, scaled, solve_small
+from sphfw.sdk import (
+    FLUID,
+    DensityReinitialisationPlugin,
+    FieldSpec,
+    Plugin,
+    Term,
+    outer,
+    scaled,
+    solve_small,
+)
 
 from .._density_rate import check_density_rate
 from .shepard import ReinitialisationParameters

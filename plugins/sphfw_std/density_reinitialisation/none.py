@@ -1,7 +1,7 @@
 """No re-initialisation: the continuity density evolves by its rate alone."""
 from __future__ import annotations
 
-from sphfw.plugin import DensityReinitialisationPlugin
+from sphfw.sdk import DensityReinitialisationPlugin
 
 
 class NoReinitialisation(DensityReinitialisationPlugin):

@@ -15,8 +15,8 @@ from __future__ import annotations
 from numba import njit
 from pydantic import Field
 
-from sphfw.particles import FLUID
-from sphfw.plugin import (
+from sphfw.sdk import (
+    FLUID,
     DensityReinitialisationPlugin,
     FieldSpec,
     Parameters,

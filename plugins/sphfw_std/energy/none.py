@@ -1,7 +1,7 @@
 """No energy equation: an isothermal (barotropic) fluid; no internal-energy field is allocated."""
 from __future__ import annotations
 
-from sphfw.plugin import EnergyPlugin
+from sphfw.sdk import EnergyPlugin
 
 
 class NoEnergy(EnergyPlugin):

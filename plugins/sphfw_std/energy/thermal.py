@@ -23,10 +23,7 @@ from typing import Literal
 from numba import njit
 from pydantic import Field
 
-from sphfw.errors import ConfigError
-from sphfw.particles import FLUID
-from sphfw.plugin import EnergyPlugin, Parameters, Plugin, Term
-from sphfw.vector import dot
+from sphfw.sdk import FLUID, ConfigError, EnergyPlugin, Parameters, Plugin, Term, dot
 
 from ..pressure_gradient.pressure_sum import PressureSum
 from ..pressure_gradient.symmetric import Symmetric

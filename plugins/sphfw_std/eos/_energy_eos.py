@@ -14,8 +14,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from sphfw.errors import ConfigError
-from sphfw.plugin import EOSPlugin, Plugin, SceneContext, Term
+from sphfw.sdk import ConfigError, EOSPlugin, Plugin, SceneContext, Term
 
 
 class EnergyEOS(EOSPlugin):

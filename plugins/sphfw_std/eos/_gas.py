@@ -9,7 +9,7 @@ import math
 import numpy as np
 from numba import njit
 
-from sphfw.plugin import SceneContext
+from sphfw.sdk import SceneContext
 
 from ._energy_eos import EnergyEOS
 

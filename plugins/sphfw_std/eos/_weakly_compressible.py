@@ -3,23 +3,22 @@ and a pressure floor (a helper module, not a plugin)."""
 from __future__ import annotations
 
 import math
-from typing import Callable, Optional
+from collections.abc import Callable
 
 from pydantic import Field
 
-from sphfw.errors import ConfigError
-from sphfw.plugin import EOSPlugin, Parameters, SceneContext, Term
+from sphfw.sdk import ConfigError, EOSPlugin, Parameters, SceneContext, Term
 
 C0_FACTOR = 10.0
 """Default c0 = 10 sqrt(2 g H): Mach number near 0.1, density variations near 1 % (Monaghan 1994)."""
 
 
 class WeaklyCompressibleParameters(Parameters):
-    c0: Optional[float] = Field(None, gt=0, json_schema_extra={"unit": "m/s"},
+    c0: float | None = Field(None, gt=0, json_schema_extra={"unit": "m/s"},
                                 description="reference sound speed (m/s); default 10 sqrt(2 g H)")
     background_pressure: float = Field(0.0, json_schema_extra={"unit": "Pa"},
                                        description="pressure added everywhere (Pa)")
-    pressure_floor: Optional[float] = Field(
+    pressure_floor: float | None = Field(
         None, json_schema_extra={"unit": "Pa"},
         description="lowest pressure (Pa), e.g. 0 to remove tension at a free surface; default none"
     )

@@ -13,14 +13,11 @@ their pressure like fluid particles (dynamic walls).
 """
 from __future__ import annotations
 
-from typing import Optional
-
 import numpy as np
 from numba import njit
 from pydantic import Field
 
-from sphfw.plugin import Parameters, SceneContext, Term
-from sphfw.vector import dot
+from sphfw.sdk import Parameters, SceneContext, Term, dot
 
 from ._weakly_compressible import WeaklyCompressibleEOS
 
@@ -47,7 +44,7 @@ def wall_state(i, p, rho, params):  # type: ignore[no-untyped-def]
 
 
 class EDACParameters(Parameters):
-    c0: Optional[float] = Field(None, gt=0, json_schema_extra={"unit": "m/s"},
+    c0: float | None = Field(None, gt=0, json_schema_extra={"unit": "m/s"},
                                 description="artificial sound speed (m/s); default 10 sqrt(2 g H)")
     alpha: float = Field(0.5, gt=0.0, le=5.0, json_schema_extra={"unit": "1"},
                          description="alpha_e of the damping viscosity nu_e = alpha_e h c0 / 8")

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from pydantic import Field
 
-from sphfw.plugin import Parameters
+from sphfw.sdk import Parameters
 
 from ._gas import GasEOS
 

@@ -30,9 +30,7 @@ import numpy as np
 from numba import njit
 from pydantic import Field
 
-from sphfw.errors import ConfigError
-from sphfw.particles import FLUID
-from sphfw.plugin import Parameters, SceneContext, Term
+from sphfw.sdk import FLUID, ConfigError, Parameters, SceneContext, Term
 
 from ._energy_eos import EnergyEOS
 

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from sphfw.plugin import SceneContext, Term
+from sphfw.sdk import SceneContext, Term
 
 from ._weakly_compressible import WeaklyCompressibleEOS, WeaklyCompressibleParameters
 

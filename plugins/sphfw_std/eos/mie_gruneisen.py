@@ -28,7 +28,7 @@ import numpy as np
 from numba import njit
 from pydantic import Field
 
-from sphfw.plugin import Parameters, SceneContext
+from sphfw.sdk import Parameters, SceneContext
 
 from ._energy_eos import EnergyEOS
 

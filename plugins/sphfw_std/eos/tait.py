@@ -10,7 +10,7 @@ import numpy as np
 from numba import njit
 from pydantic import Field
 
-from sphfw.plugin import SceneContext, Term
+from sphfw.sdk import SceneContext, Term
 
 from ._weakly_compressible import WeaklyCompressibleEOS, WeaklyCompressibleParameters
 

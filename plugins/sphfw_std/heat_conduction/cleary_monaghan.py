@@ -13,10 +13,16 @@ from __future__ import annotations
 from numba import njit
 from pydantic import Field
 
-from sphfw.errors import ConfigError
-from sphfw.particles import FLUID
-from sphfw.plugin import HeatConductionPlugin, Parameters, Plugin, SceneContext, Term
-from sphfw.vector import dot
+from sphfw.sdk import (
+    FLUID,
+    ConfigError,
+    HeatConductionPlugin,
+    Parameters,
+    Plugin,
+    SceneContext,
+    Term,
+    dot,
+)
 
 
 @njit(inline="always")

@@ -1,7 +1,7 @@
 """No heat conduction: internal energy changes by pressure work and viscous heating only."""
 from __future__ import annotations
 
-from sphfw.plugin import HeatConductionPlugin
+from sphfw.sdk import HeatConductionPlugin
 
 
 class NoConduction(HeatConductionPlugin):

@@ -1,7 +1,7 @@
 """Fluid at rest: zero velocity, and hydrostatic pressure when ``scene.hydrostatic_start`` is set."""
 from __future__ import annotations
 
-from sphfw.plugin import InitialConditionPlugin
+from sphfw.sdk import InitialConditionPlugin
 
 
 class Rest(InitialConditionPlugin):

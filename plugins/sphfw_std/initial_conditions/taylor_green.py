@@ -14,7 +14,7 @@ import math
 import numpy as np
 from pydantic import Field
 
-from sphfw.plugin import EOSPlugin, InitialConditionPlugin, Parameters, SceneContext
+from sphfw.sdk import EOSPlugin, InitialConditionPlugin, Parameters, SceneContext
 
 
 class TaylorGreenParameters(Parameters):

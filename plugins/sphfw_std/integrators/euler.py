@@ -8,7 +8,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from sphfw.plugin import IntegratorPlugin
+from sphfw.sdk import IntegratorPlugin
 
 from ._stages import current_rates, set_stage
 

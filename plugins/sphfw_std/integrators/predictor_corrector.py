@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from sphfw.plugin import IntegratorPlugin
+from sphfw.sdk import IntegratorPlugin
 
 
 class PredictorCorrector(IntegratorPlugin):

@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from sphfw.plugin import IntegratorPlugin
+from sphfw.sdk import IntegratorPlugin
 
 from ._stages import add_scaled
 

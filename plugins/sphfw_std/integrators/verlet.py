@@ -13,7 +13,7 @@ from typing import Any
 
 from pydantic import Field
 
-from sphfw.plugin import IntegratorPlugin, Parameters
+from sphfw.sdk import IntegratorPlugin, Parameters
 
 from ._stages import current_rates, set_stage
 

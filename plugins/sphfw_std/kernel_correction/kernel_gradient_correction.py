@@ -36,17 +36,20 @@ import numpy as np
 from numba import njit
 from pydantic import Field
 
-from sphfw.errors import ConfigError
-from sphfw.plugin import (
+from sphfw.sdk import (
     BoundaryPlugin,
+    ConfigError,
     FieldSpec,
     KernelCorrectionPlugin,
     Parameters,
     Plugin,
     SceneContext,
     Term,
+    outer,
+    pair_matrix_product,
+    scaled,
+    solve_small,
 )
-from sphfw.vector import outer, pair_matrix_product, scaled, solve_small
 
 SINGULAR = 1e-3
 """|det| / (product of the row norms) below which the moment matrix counts as singular."""

@@ -1,7 +1,7 @@
 """No kernel correction: every force term uses the kernel gradient grad_i W_ij as it is."""
 from __future__ import annotations
 
-from sphfw.plugin import KernelCorrectionPlugin
+from sphfw.sdk import KernelCorrectionPlugin
 
 
 class NoKernelCorrection(KernelCorrectionPlugin):

@@ -14,7 +14,7 @@ import math
 from numba import njit
 from pydantic import Field
 
-from sphfw.plugin import KernelPlugin, Parameters
+from sphfw.sdk import KernelPlugin, Parameters
 
 NORMALISATION = {1: 2.0 / 3.0, 2: 10.0 / (7.0 * math.pi), 3: 1.0 / math.pi}
 

@@ -22,7 +22,7 @@ import math
 from numba import njit
 from pydantic import Field
 
-from sphfw.plugin import KernelPlugin, Parameters
+from sphfw.sdk import KernelPlugin, Parameters
 
 CUT = 3.0
 FLOOR = math.exp(-CUT * CUT)

@@ -22,7 +22,7 @@ import math
 from numba import njit
 from pydantic import Field
 
-from sphfw.plugin import KernelPlugin, Parameters
+from sphfw.sdk import KernelPlugin, Parameters
 
 NORMALISATION = {1: 5.0 / 8.0, 2: 5.0 / (4.0 * math.pi), 3: 105.0 / (128.0 * math.pi)}
 

@@ -22,7 +22,7 @@ import math
 from numba import njit
 from pydantic import Field
 
-from sphfw.plugin import KernelPlugin, Parameters
+from sphfw.sdk import KernelPlugin, Parameters
 
 NORMALISATION = {1: 1.0 / 120.0, 2: 7.0 / (478.0 * math.pi), 3: 1.0 / (120.0 * math.pi)}
 

@@ -20,7 +20,7 @@ import math
 from numba import njit
 from pydantic import Field
 
-from sphfw.plugin import KernelPlugin, Parameters
+from sphfw.sdk import KernelPlugin, Parameters
 
 NORMALISATION = {1: 3.0 / 4.0, 2: 9.0 / (4.0 * math.pi), 3: 495.0 / (256.0 * math.pi)}
 

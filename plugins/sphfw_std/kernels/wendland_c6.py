@@ -21,7 +21,7 @@ import math
 from numba import njit
 from pydantic import Field
 
-from sphfw.plugin import KernelPlugin, Parameters
+from sphfw.sdk import KernelPlugin, Parameters
 
 NORMALISATION = {1: 55.0 / 64.0, 2: 39.0 / (14.0 * math.pi), 3: 1365.0 / (512.0 * math.pi)}
 

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from sphfw.errors import ConfigError
+from sphfw.sdk import ConfigError
 
 
 def vortex_and_viscosity(cfg: Any, metric: str) -> tuple[Any, float]:

@@ -17,9 +17,7 @@ from typing import Any
 import numpy as np
 from pydantic import Field
 
-from sphfw.errors import ConfigError
-from sphfw.particles import FLUID
-from sphfw.plugin import MetricPlugin, Parameters
+from sphfw.sdk import FLUID, ConfigError, MetricPlugin, Parameters
 
 MEASURED = Path(__file__).resolve().parents[1] / "data" / "martin_moyce_1952_a2.25in.csv"
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from sphfw.plugin import MetricPlugin
+from sphfw.sdk import MetricPlugin
 
 
 class MassChange(MetricPlugin):

@@ -21,9 +21,7 @@ from typing import Any
 import numpy as np
 from pydantic import Field
 
-from sphfw.errors import ConfigError
-from sphfw.particles import FLUID
-from sphfw.plugin import MetricPlugin, Parameters
+from sphfw.sdk import FLUID, ConfigError, MetricPlugin, Parameters
 
 SERIES_TERMS = 200
 """Modes summed: the n-th decays as exp(-(2n+1)^2 pi^2 nu t / W^2) and its amplitude as (2n+1)^-3,

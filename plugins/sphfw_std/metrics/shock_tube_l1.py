@@ -3,7 +3,7 @@
 The scene's two fluid blocks, side by side along x, are the left and right states (density,
 velocity, pressure) of a Riemann problem for an ideal gas (the ``ideal_gas`` EOS's gamma) with
 the diaphragm where they meet; the exact solution at the output time is Toro's (1999, ch. 4;
-``sphfw.riemann``). The metric is the mean absolute error of ``field`` over the particles in
+``sphfw_std.theory.riemann``). The metric is the mean absolute error of ``field`` over the particles in
 ``window`` (as PySPH's shock-tube examples report it), scaled as the Sod test of
 tests/test_sod_shock_tube.py: density by the left state's density, pressure by its pressure,
 velocity by the contact speed u*."""
@@ -14,10 +14,8 @@ from typing import Any, Literal
 import numpy as np
 from pydantic import Field
 
-from sphfw.errors import ConfigError
-from sphfw.particles import FLUID
-from sphfw.plugin import MetricPlugin, Parameters
-from sphfw.riemann import solution, star_state
+from sphfw.sdk import FLUID, ConfigError, MetricPlugin, Parameters
+from sphfw_std.theory.riemann import solution, star_state
 
 SNAPSHOT_FIELDS = {"density": "rho", "velocity": "v", "pressure": "p"}
 

@@ -13,8 +13,7 @@ from typing import Any
 import numpy as np
 from pydantic import Field
 
-from sphfw.errors import ConfigError
-from sphfw.plugin import MetricPlugin, Parameters
+from sphfw.sdk import ConfigError, MetricPlugin, Parameters
 
 from ._taylor_green import vortex_and_viscosity
 

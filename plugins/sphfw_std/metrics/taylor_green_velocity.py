@@ -17,8 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from sphfw.particles import FLUID
-from sphfw.plugin import MetricPlugin
+from sphfw.sdk import FLUID, MetricPlugin
 
 from ._taylor_green import vortex_and_viscosity
 

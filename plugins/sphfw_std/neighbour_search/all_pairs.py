@@ -8,9 +8,8 @@ from __future__ import annotations
 import numpy as np
 from pydantic import Field
 
-from sphfw.errors import ConfigError
-from sphfw.neighbours import direct_neighbours
-from sphfw.plugin import NeighbourSearchPlugin, Parameters, SceneContext
+from sphfw.sdk import ConfigError, NeighbourSearchPlugin, Parameters, SceneContext
+from sphfw.sdk.neighbours import direct_neighbours
 
 
 class AllPairsParameters(Parameters):

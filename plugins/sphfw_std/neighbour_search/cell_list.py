@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from sphfw.neighbours import cell_list_neighbours
-from sphfw.plugin import NeighbourSearchPlugin
+from sphfw.sdk import NeighbourSearchPlugin
+from sphfw.sdk.neighbours import cell_list_neighbours
 
 
 class CellList(NeighbourSearchPlugin):

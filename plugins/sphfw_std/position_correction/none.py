@@ -1,7 +1,7 @@
 """No position correction: particles move with their velocity, dx/dt = v."""
 from __future__ import annotations
 
-from sphfw.plugin import PositionCorrectionPlugin
+from sphfw.sdk import PositionCorrectionPlugin
 
 
 class NoPositionCorrection(PositionCorrectionPlugin):

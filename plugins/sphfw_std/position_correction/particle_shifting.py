@@ -30,14 +30,16 @@ import math
 from numba import njit
 from pydantic import Field
 
-from sphfw.plugin import (
+from sphfw.sdk import (
     FieldSpec,
     Parameters,
     PositionCorrectionPlugin,
     SceneContext,
     Term,
+    dot,
+    row,
+    scaled,
 )
-from sphfw.vector import dot, row, scaled
 
 
 class ParticleShiftingParameters(Parameters):

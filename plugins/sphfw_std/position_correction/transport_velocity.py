@@ -27,15 +27,18 @@ from __future__ import annotations
 from numba import njit
 from pydantic import Field
 
-from sphfw.particles import FLUID
-from sphfw.plugin import (
+from sphfw.sdk import (
+    FLUID,
     FieldSpec,
     Parameters,
     PositionCorrectionPlugin,
     SceneContext,
     Term,
+    combined,
+    dot,
+    row,
+    scaled,
 )
-from sphfw.vector import combined, dot, row, scaled
 
 
 @njit(inline="always")

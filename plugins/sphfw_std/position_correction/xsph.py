@@ -15,7 +15,7 @@ from __future__ import annotations
 from numba import njit
 from pydantic import Field
 
-from sphfw.plugin import Parameters, PositionCorrectionPlugin, SceneContext, Term
+from sphfw.sdk import Parameters, PositionCorrectionPlugin, SceneContext, Term
 
 from .._monaghan import inverse_mean_density
 

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from numba import njit
 
-from sphfw.plugin import PressureGradientPlugin, Term
+from sphfw.sdk import PressureGradientPlugin, Term
 
 
 @njit(inline="always")

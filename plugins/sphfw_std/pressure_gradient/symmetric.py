@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from numba import njit
 
-from sphfw.plugin import FieldSpec, PressureGradientPlugin, Term
+from sphfw.sdk import FieldSpec, PressureGradientPlugin, Term
 
 FIELD = "p_over_rho2"
 

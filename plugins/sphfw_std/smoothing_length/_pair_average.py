@@ -8,8 +8,7 @@ import numpy as np
 from numba import njit
 from pydantic import Field
 
-from sphfw.particles import FLUID
-from sphfw.plugin import FieldSpec, Parameters, SceneContext
+from sphfw.sdk import FLUID, FieldSpec, Parameters, SceneContext
 
 H_MAX_FIELD = "h_max"
 """The per-particle bound of h (m), set at the start: the field name sphfw's health checks watch

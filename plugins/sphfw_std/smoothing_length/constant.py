@@ -1,7 +1,7 @@
 """Constant smoothing length: h = h_factor dx for every particle for the whole run."""
 from __future__ import annotations
 
-from sphfw.plugin import SmoothingLengthPlugin
+from sphfw.sdk import SmoothingLengthPlugin
 
 
 class Constant(SmoothingLengthPlugin):

@@ -12,11 +12,15 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from sphfw.particles import FLUID
-from sphfw.plugin import FieldSpec, SceneContext, SmoothingLengthPlugin, Term
-from sphfw.vector import dot
+from sphfw.sdk import FLUID, FieldSpec, SceneContext, SmoothingLengthPlugin, Term, dot
 
-from ._pair_average import H_MAX_FIELD, VariableSmoothingParameters, bounded_h, h_max_field, set_h_max
+from ._pair_average import (
+    H_MAX_FIELD,
+    VariableSmoothingParameters,
+    bounded_h,
+    h_max_field,
+    set_h_max,
+)
 
 
 @njit(inline="always")

@@ -16,7 +16,7 @@ from __future__ import annotations
 from numba import njit
 from pydantic import Field
 
-from sphfw.plugin import Parameters, SceneContext, TensileCorrectionPlugin, Term
+from sphfw.sdk import Parameters, SceneContext, TensileCorrectionPlugin, Term
 
 
 class ArtificialPressureParameters(Parameters):

@@ -1,7 +1,7 @@
 """No tensile correction: particles in tension (p < 0) feel only the pressure gradient and may pair up."""
 from __future__ import annotations
 
-from sphfw.plugin import TensileCorrectionPlugin
+from sphfw.sdk import TensileCorrectionPlugin
 
 
 class NoCorrection(TensileCorrectionPlugin):

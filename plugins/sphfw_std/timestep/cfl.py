@@ -21,8 +21,7 @@ import numpy as np
 from numba import njit
 from pydantic import Field
 
-from sphfw.particles import FLUID
-from sphfw.plugin import Parameters, SceneContext, Term, TimestepPlugin
+from sphfw.sdk import FLUID, Parameters, SceneContext, Term, TimestepPlugin
 
 from .._monaghan import mu
 

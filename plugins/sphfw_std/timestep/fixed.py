@@ -9,7 +9,7 @@ from typing import Any
 
 from pydantic import Field
 
-from sphfw.plugin import Parameters, SceneContext, TimestepPlugin
+from sphfw.sdk import Parameters, SceneContext, TimestepPlugin
 
 
 class FixedParameters(Parameters):

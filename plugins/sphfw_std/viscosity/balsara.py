@@ -15,9 +15,7 @@ import math
 
 from numba import njit
 
-from sphfw.particles import FLUID
-from sphfw.plugin import FieldSpec, Term
-from sphfw.vector import dot
+from sphfw.sdk import FLUID, FieldSpec, Term, dot
 
 from .monaghan_artificial import MonaghanArtificial, viscous_pressure
 from .newtonian_stress import velocity_gradient

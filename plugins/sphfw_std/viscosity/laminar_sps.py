@@ -23,7 +23,7 @@ import math
 from numba import njit
 from pydantic import Field
 
-from sphfw.plugin import FieldSpec, SceneContext, Term
+from sphfw.sdk import FieldSpec, SceneContext, Term
 
 from .morris_laminar import MorrisLaminar, MorrisLaminarParameters
 from .newtonian_stress import stress_row, velocity_gradient

@@ -12,9 +12,7 @@ from __future__ import annotations
 from numba import njit
 from pydantic import Field
 
-from sphfw.particles import FLUID
-from sphfw.plugin import Parameters, SceneContext, Term, ViscosityPlugin
-from sphfw.vector import dot
+from sphfw.sdk import FLUID, Parameters, SceneContext, Term, ViscosityPlugin, dot
 
 from .._monaghan import inverse_mean_density, mu
 

@@ -19,9 +19,15 @@ import numpy as np
 from numba import njit
 from pydantic import Field, model_validator
 
-from sphfw.particles import FLUID
-from sphfw.plugin import FieldSpec, Parameters, SceneContext, Term, ViscosityPlugin
-from sphfw.vector import dot
+from sphfw.sdk import (
+    FLUID,
+    FieldSpec,
+    Parameters,
+    SceneContext,
+    Term,
+    ViscosityPlugin,
+    dot,
+)
 
 from .monaghan_artificial import viscous_pressure
 

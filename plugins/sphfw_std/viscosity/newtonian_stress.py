@@ -35,9 +35,17 @@ from typing import Literal
 from numba import njit
 from pydantic import Field
 
-from sphfw.particles import FLUID
-from sphfw.plugin import FieldSpec, Parameters, SceneContext, Term, ViscosityPlugin
-from sphfw.vector import dot, outer, scaled
+from sphfw.sdk import (
+    FLUID,
+    FieldSpec,
+    Parameters,
+    SceneContext,
+    Term,
+    ViscosityPlugin,
+    dot,
+    outer,
+    scaled,
+)
 
 from .morris_laminar import velocity_factor
 

@@ -1,7 +1,7 @@
 """No viscosity: the Euler equations (review section 3, eq 17 with tau = 0)."""
 from __future__ import annotations
 
-from sphfw.plugin import ViscosityPlugin
+from sphfw.sdk import ViscosityPlugin
 
 
 class NoViscosity(ViscosityPlugin):

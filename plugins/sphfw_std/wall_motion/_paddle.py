@@ -12,9 +12,8 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
-from sphfw import waves
-from sphfw.errors import ConfigError
-from sphfw.plugin import Parameters, RigidPose, WallMotionPlugin
+from sphfw.sdk import ConfigError, Parameters, RigidPose, WallMotionPlugin
+from sphfw_std.theory import waves
 
 Paddle = Literal["piston", "flap"]
 Stroke = Callable[[float], tuple[float, float, float]]

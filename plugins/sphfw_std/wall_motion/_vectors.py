@@ -1,7 +1,7 @@
 """A parameter check the translation laws share: their vectors have the scene's dimension."""
 from __future__ import annotations
 
-from sphfw.errors import ConfigError
+from sphfw.sdk import ConfigError
 
 
 def check_length(name: str, vector: list[float], dimension: int) -> None:

@@ -6,8 +6,7 @@ from __future__ import annotations
 import numpy as np
 from pydantic import Field
 
-from sphfw.errors import ConfigError
-from sphfw.plugin import Parameters, RigidPose, WallMotionPlugin
+from sphfw.sdk import ConfigError, Parameters, RigidPose, WallMotionPlugin
 
 from ._vectors import check_length
 

@@ -6,7 +6,7 @@ Structures, chapter 2) and a random phase, made into a stroke by Biesel's transf
 (Dean & Dalrymple 1991, section 6.2) at the component's k_i from the dispersion relation. The
 amplitudes are scaled so that the components' m0 = sum a_i^2 / 2 is H_s^2 / 16: Goda's
 normalisation beta_J is fitted to the significant height of the zero-crossing waves, H_1/3, and
-gives an m0 7 % above H_s^2 / 16 at gamma = 3.3 (sphfw.waves.jonswap_spectrum). The seed fixes
+gives an m0 7 % above H_s^2 / 16 at gamma = 3.3 (sphfw_std.theory.waves.jonswap_spectrum). The seed fixes
 the phases, so a run is repeatable. The ramp takes the paddle from rest: the sum does not start
 at zero.
 """
@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 from pydantic import Field
 
-from sphfw import waves
+from sphfw_std.theory import waves
 
 from ._paddle import PaddleParameters, WaveMaker
 

@@ -16,8 +16,8 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
-from sphfw import waves
-from sphfw.errors import ConfigError
+from sphfw.sdk import ConfigError
+from sphfw_std.theory import waves
 
 from ._paddle import PaddleParameters, WaveMaker
 

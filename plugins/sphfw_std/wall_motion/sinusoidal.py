@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 from pydantic import Field
 
-from sphfw.plugin import Parameters, RigidPose, WallMotionPlugin
+from sphfw.sdk import Parameters, RigidPose, WallMotionPlugin
 
 from ._vectors import check_length
 

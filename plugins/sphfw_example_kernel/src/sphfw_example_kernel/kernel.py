@@ -30,7 +30,7 @@ import math
 from numba import njit
 from pydantic import Field
 
-from sphfw.plugin import KernelPlugin, Parameters
+from sphfw.sdk import KernelPlugin, Parameters
 
 SUPPORT = 2.5
 NORMALISATION = {1: 1.0 / 24.0, 2: 96.0 / (1199.0 * math.pi), 3: 1.0 / (20.0 * math.pi)}

@@ -1,0 +1,95 @@
+"""The plugin API: everything a plugin package may import from sphfw, from one place.
+
+A plugin (built-in or third-party) imports ``sphfw.sdk`` and its submodules only
+(``tests/test_registry.py`` holds it for ``plugins/``); what is not here is sphfw's own and may
+change without notice. docs/plugin_authors.md describes each name.
+
+* plugin classes, one per family, and :class:`Parameters` (a plugin's pydantic settings);
+* :class:`Term` and :class:`FieldSpec`: a compiled pair or particle function and the fields it
+  declares; :class:`SceneContext`: what a plugin knows of the scene (dimension, dx, rho0, ...);
+* the particle kinds (:data:`FLUID`, :data:`BOUNDARY`, :data:`OUTSIDE`) and :class:`State`;
+* the tuple helpers a pair term computes with (:func:`dot`, :func:`scaled`, ...);
+* the names of the wall fields the core keeps (:data:`WALL_VELOCITY_FIELD`, ...);
+* the errors a plugin raises (:class:`ConfigError` for a choice it refuses);
+* :func:`registered_name`: the name a plugin class is chosen by.
+
+Submodules, imported on demand: ``sphfw.sdk.testing`` (the checks every plugin of a family must
+pass) and ``sphfw.sdk.neighbours`` (the search primitives a neighbour-search plugin wraps).
+"""
+from __future__ import annotations
+
+from ..errors import ConfigError, InstabilityError
+from ..particles import BOUNDARY, FLUID, OUTSIDE, State
+from ..plugin import (
+    WALL_ACCELERATION_FIELD,
+    WALL_VELOCITY_FIELD,
+    AbsorptionPlugin,
+    BoundaryPlugin,
+    DensityDiffusionPlugin,
+    DensityPlugin,
+    DensityReinitialisationPlugin,
+    EnergyPlugin,
+    EOSPlugin,
+    FieldSpec,
+    HeatConductionPlugin,
+    InitialConditionPlugin,
+    IntegratorPlugin,
+    KernelCorrectionPlugin,
+    KernelPlugin,
+    MetricPlugin,
+    NeighbourSearchPlugin,
+    NoParameters,
+    Parameters,
+    Plugin,
+    PositionCorrectionPlugin,
+    PressureGradientPlugin,
+    RigidPose,
+    SceneContext,
+    SmoothingLengthPlugin,
+    TensileCorrectionPlugin,
+    Term,
+    TimestepPlugin,
+    ViscosityPlugin,
+    WallLayout,
+    WallMotionPlugin,
+)
+from ..vector import (
+    combined,
+    dot,
+    outer,
+    padded_row,
+    pair_matrix_product,
+    row,
+    scaled,
+    solve_small,
+)
+
+__all__ = [
+    "BOUNDARY", "FLUID", "OUTSIDE", "WALL_ACCELERATION_FIELD", "WALL_VELOCITY_FIELD",
+    "AbsorptionPlugin", "BoundaryPlugin", "ConfigError", "DensityDiffusionPlugin", "DensityPlugin",
+    "DensityReinitialisationPlugin", "EOSPlugin", "EnergyPlugin", "FieldSpec", "HeatConductionPlugin",
+    "InitialConditionPlugin", "InstabilityError", "IntegratorPlugin", "KernelCorrectionPlugin",
+    "KernelPlugin", "MetricPlugin", "NeighbourSearchPlugin", "NoParameters", "Parameters", "Plugin",
+    "PositionCorrectionPlugin", "PressureGradientPlugin", "RigidPose", "SceneContext",
+    "SmoothingLengthPlugin", "State", "TensileCorrectionPlugin", "Term", "TimestepPlugin",
+    "ViscosityPlugin", "WallLayout", "WallMotionPlugin",
+    "combined", "dot", "outer", "padded_row", "pair_matrix_product", "plugin_class", "registered_name", "row",
+    "scaled", "solve_small",
+]
+
+
+def registered_name(family: str, cls: type) -> str:
+    """The name ``cls`` is chosen by in a config's ``physics.<family>`` (its class name if no
+    entry point registers it), for messages that name another plugin."""
+    from ..registry import get_registry
+
+    info = get_registry().info_of(family, cls)
+    return info.name if info is not None else cls.__name__
+
+
+def plugin_class(family: str, name: str) -> type[Plugin]:
+    """The class registered as ``name`` in ``family`` (through its entry point), e.g. for a
+    plugin package's own test that sphfw finds it."""
+    from ..registry import get_registry
+
+    return get_registry().get(family, name).cls
