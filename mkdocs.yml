@@ -37,6 +37,7 @@ nav:
   # expanded by docs/hooks/reference.py into the generated pages, one per plugin family
   - Config reference: reference/index.md
   - Writing plugins: plugin_authors.md
+  - Architecture: architecture.md
   - Validation: validation.md
   - Density formulations: density_formulations.md
   - Speed against accuracy: tradeoff.md
