@@ -147,20 +147,6 @@ def test_a_command_imports_only_the_plugins_it_uses(tmp_path: Path) -> None:
     assert {"sphfw_std.eos.jwl", "sphfw_std.metrics.shock_tube_l1"} <= set(imported_by(tmp_path, "plugins"))
 
 
-def test_core_imports_nothing_from_the_builtin_plugins() -> None:
-    offenders = []
-    for path in sorted((REPO / "sphfw").rglob("*.py")):
-        tree = ast.parse(path.read_text())
-        for node in ast.walk(tree):
-            names = []
-            if isinstance(node, ast.Import):
-                names = [a.name for a in node.names]
-            elif isinstance(node, ast.ImportFrom) and node.module:
-                names = [node.module]
-            offenders += [f"{path.name}: {n}" for n in names if n.split(".")[0] in ("sphfw_std", "plugins")]
-    assert not offenders
-
-
 def imported_modules(path: Path) -> list[str]:
     """The modules a file imports (``from x import y`` gives ``x``; relative imports resolved
     against ``path``'s package are left out: they stay inside it)."""
@@ -171,6 +157,12 @@ def imported_modules(path: Path) -> list[str]:
         elif isinstance(node, ast.ImportFrom) and node.module and not node.level:
             names.append(node.module)
     return names
+
+
+def test_core_imports_nothing_from_the_builtin_plugins() -> None:
+    offenders = [f"{path.name}: {name}" for path in sorted((REPO / "sphfw").rglob("*.py"))
+                 for name in imported_modules(path) if name.split(".")[0] in ("sphfw_std", "plugins")]
+    assert not offenders
 
 
 def test_plugins_import_nothing_of_sphfw_but_its_sdk() -> None:

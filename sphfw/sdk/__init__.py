@@ -53,6 +53,7 @@ from ..plugin import (
     WallLayout,
     WallMotionPlugin,
 )
+from ..registry import get_registry
 from ..vector import (
     combined,
     dot,
@@ -81,8 +82,6 @@ __all__ = [
 def registered_name(family: str, cls: type) -> str:
     """The name ``cls`` is chosen by in a config's ``physics.<family>`` (its class name if no
     entry point registers it), for messages that name another plugin."""
-    from ..registry import get_registry
-
     info = get_registry().info_of(family, cls)
     return info.name if info is not None else cls.__name__
 
@@ -90,6 +89,4 @@ def registered_name(family: str, cls: type) -> str:
 def plugin_class(family: str, name: str) -> type[Plugin]:
     """The class registered as ``name`` in ``family`` (through its entry point), e.g. for a
     plugin package's own test that sphfw finds it."""
-    from ..registry import get_registry
-
     return get_registry().get(family, name).cls

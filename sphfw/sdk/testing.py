@@ -82,10 +82,10 @@ def lattice(n: int, dim: int, dx: float) -> tuple[np.ndarray, np.ndarray]:
 
 
 def check_parameters_reject_unknown_keys(cls: type[Plugin]) -> None:
-    """The plugin's parameter model derives from ``sphfw.plugin.Parameters`` and refuses a key it
+    """The plugin's parameter model derives from ``sphfw.sdk.Parameters`` and refuses a key it
     does not define (a misspelt parameter in a config is an error, not silently ignored)."""
     assert issubclass(cls.Parameters, Parameters), \
-        f"{cls.__name__}.Parameters must derive from sphfw.plugin.Parameters"
+        f"{cls.__name__}.Parameters must derive from sphfw.sdk.Parameters"
     try:
         cls.Parameters.model_validate({UNKNOWN_KEY: 1.0})
     except ValidationError as exc:
