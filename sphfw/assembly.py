@@ -17,6 +17,10 @@ The passes are ``@njit(parallel=True, cache=True)`` (``parallel=False`` for a se
 numba's cache and compiles nothing. Numbers a user may vary
 (c0, alpha, h, ...) reach the passes as run-time tuples, so changing them never recompiles.
 The generated file is meant to be read: ``sphfw run`` logs its path.
+
+One module because the term binding, the pass planner and the source writer share the
+bound-term records and the pass plans, and the open-scheme issue (37) replaces the planner by
+one driven by data flow: split along that issue's seams, not before it.
 """
 from __future__ import annotations
 

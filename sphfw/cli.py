@@ -84,7 +84,7 @@ def _particle_limit(max_particles: int | None) -> Iterator[None]:
         yield
         return
     # imported here, not at start-up: the command reads the config next, which imports it anyway
-    from .simulation import PARTICLE_LIMIT_VARIABLE
+    from .scene.limits import PARTICLE_LIMIT_VARIABLE
 
     before = os.environ.get(PARTICLE_LIMIT_VARIABLE)
     os.environ[PARTICLE_LIMIT_VARIABLE] = str(max_particles)

@@ -2,7 +2,7 @@
 
 After each step one pass over the particles (``fluid_reductions``) gathers what the
 checks need: the extreme fluid densities, the largest Mach number |v|/c, the closest pair (from
-the force pass's per-particle ``rmin``), the total energy and whether every evolved value is
+the force pass's per-particle ``rmin``) and whether every evolved value is
 finite. The checks compare those few numbers with the limits of ``run.health``; only when one
 fires are the offending particles looked up, to name them. A check's action is ``fail`` (stop
 with an InstabilityError: exit code 3, the message naming the check, step, time, particle ids
@@ -24,10 +24,11 @@ import numpy as np
 from numba import njit
 from tqdm import tqdm
 
-from .config import HealthSettings
+from .diagnostics import energy_of
 from .errors import InstabilityError
 from .particles import FLUID
 from .plugin import MATERIAL_FIELD
+from .settings import HealthSettings
 
 log = logging.getLogger("sphfw")
 
@@ -42,14 +43,13 @@ is logged and shown once (not a check: the plugin is doing what it was asked).""
 
 
 @njit(cache=True)
-def fluid_reductions(kind, rho, v, c, rmin, m, x, gravity, e, h, nn, h_max):  # type: ignore[no-untyped-def]
-    """Over the fluid: min rho, max rho, max |v|/c, min rmin, the total energy
-    m (|v|^2/2 - g.x + e), min h, max h, max and mean neighbour count, and how many particles
-    have h at their bound ``h_max``; ``e`` and ``h_max`` are empty when the scheme has no such
-    field. One serial pass: at a few thousand particles a parallel launch and numpy's reductions
-    of per-thread partials cost more than the pass, and at 10^6 particles it takes under 1 % of a
-    step."""
-    lo_rho, hi_rho, mach, closest, energy = np.inf, -np.inf, 0.0, np.inf, 0.0
+def fluid_reductions(kind, rho, v, c, rmin, h, nn, h_max):  # type: ignore[no-untyped-def]
+    """Over the fluid: min rho, max rho, max |v|/c, min rmin, min h, max h, max and mean
+    neighbour count, and how many particles have h at their bound ``h_max`` (empty when the
+    scheme has no such field). One serial pass: at a few thousand particles a parallel launch
+    and numpy's reductions of per-thread partials cost more than the pass, and at 10^6 particles
+    it takes under 1 % of a step."""
+    lo_rho, hi_rho, mach, closest = np.inf, -np.inf, 0.0, np.inf
     lo_h, hi_h, hi_nn, total_nn, fluid, bound = np.inf, 0.0, 0, 0, 0, 0
     for i in range(kind.shape[0]):
         if kind[i] != FLUID:
@@ -57,13 +57,10 @@ def fluid_reductions(kind, rho, v, c, rmin, m, x, gravity, e, h, nn, h_max):  # 
         lo_rho = min(lo_rho, rho[i])
         hi_rho = max(hi_rho, rho[i])
         speed2 = 0.0
-        potential = 0.0
         for a in range(v.shape[1]):
             speed2 += v[i, a] * v[i, a]
-            potential -= gravity[a] * x[i, a]
         mach = max(mach, math.sqrt(speed2) / c[i]) if c[i] > 0 else mach
         closest = min(closest, rmin[i])
-        energy += m[i] * (0.5 * speed2 + potential + (e[i] if e.shape[0] else 0.0))
         lo_h = min(lo_h, h[i])
         hi_h = max(hi_h, h[i])
         hi_nn = max(hi_nn, nn[i])
@@ -72,7 +69,7 @@ def fluid_reductions(kind, rho, v, c, rmin, m, x, gravity, e, h, nn, h_max):  # 
         if h_max.shape[0] and h[i] >= h_max[i]:
             bound += 1
     mean_nn = total_nn / fluid if fluid else 0.0
-    return lo_rho, hi_rho, mach, closest, energy, lo_h, hi_h, hi_nn, mean_nn, bound
+    return lo_rho, hi_rho, mach, closest, lo_h, hi_h, hi_nn, mean_nn, bound
 
 
 class Health:
@@ -127,11 +124,11 @@ class Health:
         fluid = f["kind"] == FLUID
         m = f["m"][fluid]
         height = -(f["x"][fluid] @ self.gravity)
-        internal = f["e"][fluid] if "e" in f else np.zeros_like(m)
-        kinetic = 0.5 * m * (f["v"][fluid] ** 2).sum(axis=1)
-        start = float((kinetic + m * height + m * internal).sum())
+        kinetic, potential, internal = energy_of(f, self.gravity)
         lowest = height.min() if height.size else 0.0
-        scale = float((kinetic + m * (height - lowest) + m * np.abs(internal)).sum())
+        absolute_internal = float((m * np.abs(f["e"][fluid])).sum()) if "e" in f else 0.0
+        start = kinetic + potential + internal
+        scale = kinetic + (potential - lowest * float(m.sum())) + absolute_internal
         return start, scale
 
     def after_step(self, state: Any) -> None:
@@ -142,9 +139,9 @@ class Health:
         if all(self.actions[check] == "off" for check in REDUCED) and (self.h_max_noted or H_MAX_FIELD not in f):
             return
         empty = np.zeros(0)
-        low, high, mach, closest, energy, lo_h, hi_h, hi_nn, mean_nn, bound = fluid_reductions(
-            f["kind"], f["rho"], f["v"], f["c"], state.rates["rmin"], f["m"], f["x"], self.gravity, f.get("e", empty),
-            f["h"], state.rates["nn"], f.get(H_MAX_FIELD, empty))
+        low, high, mach, closest, lo_h, hi_h, hi_nn, mean_nn, bound = fluid_reductions(
+            f["kind"], f["rho"], f["v"], f["c"], state.rates["rmin"], f["h"], state.rates["nn"],
+            f.get(H_MAX_FIELD, empty))
         if bound and not self.h_max_noted:
             self._note_h_max(state, bound)
         self._check_neighbours(state, lo_h, hi_h, hi_nn, mean_nn)
@@ -168,6 +165,7 @@ class Health:
             close = (f["kind"] == FLUID) & (state.rates["rmin"] < s.clumping.fraction * self.ctx.dx)
             self._fire("clumping", state, f"two particles {closest:.3g} m apart, closer than "
                        f"{s.clumping.fraction:g} dx", close)
+        energy = sum(energy_of(f, self.gravity)) if self.actions["energy"] != "off" else self.start_energy
         if self.energy_scale > 0 and energy - self.start_energy > s.energy.growth * self.energy_scale \
                 and self._acts("energy"):
             growth = (energy - self.start_energy) / self.energy_scale

@@ -363,6 +363,11 @@ def point_neighbours(points: np.ndarray, queried: np.ndarray, x: np.ndarray, rad
                              cells.start, cells.order, cells.periodic, period, active)
 
 
+def cell_order(x: np.ndarray, radius: float, lower: np.ndarray, period: np.ndarray) -> np.ndarray:
+    """The particles in the order of the cells of ``build_cells`` (cells a search radius across)."""
+    return build_cells(x, radius, lower, period).order
+
+
 def _unless_all(active: np.ndarray) -> np.ndarray | None:
     """None when every particle is active: the compiled search then has no activity test."""
     return None if active.all() else active

@@ -1,5 +1,6 @@
 """Pictures of a run folder: a snapshot's particles coloured by a field, an animation of every
-snapshot, the diagnostics over time. ``sphfw plot`` and ``sphfw animate`` call these.
+snapshot, the diagnostics over time. ``sphfw plot`` and ``sphfw animate`` call these. One
+module because the three pictures share the reading of a run folder and the disc scaling.
 
 matplotlib (the ``plot`` extra) is imported only when a picture is drawn, with the Agg backend
 (no display needed). Bad input raises :class:`sphfw.export.RunInputError` (exit 2 on the command

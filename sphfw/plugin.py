@@ -1,5 +1,8 @@
 """The plugin interface: what a plugin of each family gives the assembler.
 
+One module because it is the whole interface a plugin author reads (``sphfw.sdk`` re-exports
+it): one short base class per family and the Term and field records they share.
+
 A plugin is a small class, discovered through an entry point of group ``sphfw.<family>``.
 It carries a pydantic model of its parameters (``Parameters``), a docstring with its
 reference and equation, and either numba-compilable *terms* (physics the assembler fuses
@@ -247,6 +250,10 @@ class SceneContext:
     """(density, pressure or None) of each fluid block as the config gives them."""
     block_materials: tuple[int, ...] = ()
     """The material index of each fluid block (0: the scene's own fluid)."""
+    block_bounds: tuple[tuple[tuple[float, ...], tuple[float, ...]], ...] = ()
+    """(lower, upper) corners of each fluid block's bounding box (m)."""
+    kernel_support: float = 0.0
+    """The chosen kernel's support radius in units of h."""
     kernel_at_dx: float = 0.0
     """W(dx, h) of the chosen kernel: its value at the initial particle spacing."""
     courant_number: float = 0.25
@@ -408,9 +415,10 @@ class SmoothingLengthPlugin(Plugin):
 
 
 class NeighbourSearchPlugin(Plugin):
-    """Finds, for every active particle, the particles within a radius (itself included).
+    """Every spatial query of a run: the core asks the chosen plugin for each, so a search of
+    another kind (a tree, a GPU search) replaces the whole of it.
 
-    ``find`` returns CSR arrays (start (N+1,), index): the neighbours of i are
+    Results are CSR arrays (start (N+1,), index): the neighbours of i are
     ``index[start[i]:start[i+1]]``. ``period[d] > 0`` makes axis d periodic with that length,
     the domain starting at ``lower[d]`` (minimum-image distances). Particles with ``active``
     false get no neighbours and are nobody's neighbour.
@@ -420,6 +428,20 @@ class NeighbourSearchPlugin(Plugin):
 
     def find(self, x: np.ndarray, radius: float, lower: np.ndarray, period: np.ndarray,
              active: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """For every active particle, the active particles within ``radius`` (itself included):
+        the pairs of the compiled passes."""
+        raise NotImplementedError
+
+    def near_points(self, points: np.ndarray, queried: np.ndarray, x: np.ndarray, radius: float,
+                    lower: np.ndarray, period: np.ndarray, active: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """For each point i with ``queried[i]``, the active particles of ``x`` within ``radius`` of
+        ``points[i]``; the other points have none. The points are not particles: the mirror
+        points of wall particles (the fluid a mirror-ghost wall reflects), a probe's gauges."""
+        raise NotImplementedError
+
+    def spatial_order(self, x: np.ndarray, radius: float, lower: np.ndarray, period: np.ndarray) -> np.ndarray:
+        """A permutation of the particles that puts neighbours near in memory; the run stores its
+        arrays in that order every few steps (``SORT_EVERY``), for the cache locality of the pair loops."""
         raise NotImplementedError
 
 
@@ -427,6 +449,12 @@ class InitialConditionPlugin(Plugin):
     """Sets the fluid's initial velocity, pressure and density after the lattice is built."""
 
     family = "initial_condition"
+
+    def start_density(self, x: np.ndarray, material: np.ndarray, ctx: SceneContext, eos: EOSPlugin) -> np.ndarray | None:
+        """The density every particle at ``x`` (walls included; ``material`` its material index)
+        starts from in a scene under gravity with ``scene.hydrostatic_start``, before the fluid
+        blocks' own states and ``apply``; None (the default) leaves each material's rho0."""
+        return None
 
     def apply(self, fields: dict[str, np.ndarray], fluid: np.ndarray, ctx: SceneContext, eos: EOSPlugin) -> None:
         """Modify ``fields`` in place for the particles selected by the boolean mask ``fluid``."""

@@ -35,11 +35,10 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from .config import Probe, ResolvedConfig
 from .errors import ConfigError
-from .neighbours import point_neighbours
 from .particles import BOUNDARY, FLUID, OUTSIDE
 from .plugin import BoundaryPlugin
+from .settings import OutputSettings, Probe
 
 log = logging.getLogger("sphfw")
 
@@ -64,19 +63,18 @@ class Probes:
     include_walls: dict[str, bool]
 
     @classmethod
-    def from_config(cls, cfg: ResolvedConfig, fields: dict[str, np.ndarray]) -> Probes:
-        """The config's probes; a field the scheme does not have is a config error."""
-        boundary = cfg.plugins["boundary"]
-        assert isinstance(boundary, BoundaryPlugin)
-        for name, probe in cfg.output.probes.items():
+    def of(cls, output: OutputSettings, boundary: BoundaryPlugin, fields: dict[str, np.ndarray], source: str) -> Probes:
+        """The probes of ``output``, for a scheme with these fields and walls; a field the scheme
+        does not have is a config error."""
+        for name, probe in output.probes.items():
             unknown = [f for f in probe.fields if f not in fields or fields[f].shape[0] != len(fields["x"])]
             if unknown:
                 available = sorted(k for k, v in fields.items() if v.shape[0] == len(fields["x"]) and v.ndim <= 2)
-                raise ConfigError(f"{cfg.source}: output.probes.{name}.fields: {unknown} are not fields of this "
+                raise ConfigError(f"{source}: output.probes.{name}.fields: {unknown} are not fields of this "
                                   f"scheme; available: {', '.join(available)}")
-        return cls(dict(cfg.output.probes), {name: probe_points(p) for name, p in cfg.output.probes.items()},
+        return cls(dict(output.probes), {name: probe_points(p) for name, p in output.probes.items()},
                    {name: p.measure == "fields" and (boundary.walls_in_sums if p.include_walls is None else p.include_walls)
-                    for name, p in cfg.output.probes.items()})
+                    for name, p in output.probes.items()})
 
     def warn_near_walls(self, sim: Any) -> None:
         """Warn of probe points closer to a wall particle than the kernel support: their values
@@ -96,7 +94,7 @@ class Probes:
     def _neighbours(self, sim: Any, points: np.ndarray, active: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         f = sim.state.fields
         ev = sim.evaluate
-        return point_neighbours(points, np.ones(len(points), dtype=bool), f["x"], ev.support_radius(f["h"]),
+        return ev.search.near_points(points, np.ones(len(points), dtype=bool), f["x"], ev.support_radius(f["h"]),
                                 ev.lower, ev.period, active)
 
     def sample(self, sim: Any) -> dict[str, Any]:

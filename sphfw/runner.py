@@ -343,7 +343,7 @@ def run(cfg: ResolvedConfig, outdir: Path | None = None, progress: bool | None =
     with _StopSignals() if handle_signals else contextlib.nullcontext() as signals:
         t0 = wallclock.perf_counter()
         sim = Simulation.from_config(cfg)  # before touching the folder: a failure here loses nothing
-        probes = Probes.from_config(cfg, sim.state.fields)
+        probes = Probes.of(cfg.output, sim.boundary, sim.state.fields, cfg.source)
         books = restore(outdir / CHECKPOINT_FILE, sim, cfg.to_yaml()) if resume else None
         compile_seconds = wallclock.perf_counter() - t0
         source = Path(cfg.source)

@@ -1,5 +1,8 @@
 """Parameter studies: one base config, axes over dotted keys, every point run in its own process.
 
+One module because the study file's schema, the grid of points, the worker pool and the report
+are one command's pipeline, and no other module uses a part of it.
+
 A study file names a base config (relative to the study file), overrides for every point, and
 axes: each a dotted key (``scene.dx``, ``physics.kernel.name``, ``physics.viscosity.alpha``) with
 its list of values, or a name without a dot whose values are mappings of dotted keys, for

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from conftest import small_tank
 from helpers import run_steps, simulation
-from sphfw_std.boundaries import monaghan_repulsive
+from sphfw_std.boundary import monaghan_repulsive
 
 from sphfw.particles import FLUID
 from sphfw.registry import get_registry
@@ -53,7 +53,7 @@ def test_a_falling_particle_layer_does_not_cross_the_floor(boundary: str) -> Non
 
 
 def test_leakage_counts_particles_through_closed_sides_only() -> None:
-    from sphfw.geometry import behind_wall
+    from sphfw.scene.geometry import behind_wall
 
     points = np.array([
         [0.5, 0.5],    # inside the tank

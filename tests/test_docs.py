@@ -71,9 +71,15 @@ def read_page(site: Path, page: str) -> PageTables:
 
 
 def nested_model(annotation: Any) -> type[BaseModel] | None:
+    models = nested_models(annotation)
+    return models[0] if models else None
+
+
+def nested_models(annotation: Any) -> list[type[BaseModel]]:
+    """Every model a field holds: a model, a list or mapping of them, or a keyed union's members."""
     if isinstance(annotation, type) and issubclass(annotation, BaseModel):
-        return annotation
-    return next((m for arg in typing.get_args(annotation) if (m := nested_model(arg)) is not None), None)
+        return [annotation]
+    return [m for arg in typing.get_args(annotation) for m in nested_models(arg)]
 
 
 def declared_unit(field: FieldInfo) -> str | None:
@@ -112,9 +118,9 @@ def core_models(model: type[BaseModel] = TopLevel) -> list[type[BaseModel]]:
     """TopLevel and every model nested in it (each once)."""
     found = [model]
     for field in model.model_fields.values():
-        nested = nested_model(field.annotation)
-        if nested is not None and nested not in found:
-            found += [m for m in core_models(nested) if m not in found]
+        for nested in nested_models(field.annotation):
+            if nested not in found:
+                found += [m for m in core_models(nested) if m not in found]
     return found
 
 

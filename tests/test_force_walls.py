@@ -8,8 +8,8 @@ from conftest import small_tank
 from helpers import simulation
 from test_adami_walls import slide
 
-from sphfw import geometry
 from sphfw.particles import BOUNDARY, FLUID
+from sphfw.scene import geometry
 from sphfw.simulation import Simulation
 
 DX = 0.05

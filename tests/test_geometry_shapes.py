@@ -14,12 +14,12 @@ import yaml
 from helpers import cli_runner, simulation
 
 import sphfw
-from sphfw import geometry
 from sphfw.cli import main
 from sphfw.config import resolve
 from sphfw.errors import ConfigError
 from sphfw.particles import FLUID
-from sphfw.simulation import build_particles, scene_context
+from sphfw.scene import files, geometry, solids
+from sphfw.scene.build import build_scene
 
 DX = 0.02
 CENTRE = np.array([0.503, 0.511, 0.497])  # off the lattice's nodes and sites, as a scene's solid usually is
@@ -39,7 +39,7 @@ def scene(fluid: list[dict[str, Any]], walls: list[dict[str, Any]] | None = None
 def particles(data: dict[str, Any]) -> dict[str, np.ndarray]:
     """The scene's particles as built for a run (no compilation)."""
     cfg = resolve(data, source="test")
-    return build_particles(cfg, scene_context(cfg))
+    return build_scene(cfg.scene_spec()).fields
 
 
 def by_position(points: np.ndarray, dx: float = DX) -> np.ndarray:
@@ -54,12 +54,12 @@ def depth_below_sphere(points: np.ndarray) -> np.ndarray:
 
 
 @pytest.mark.parametrize(("solid", "volume"), [
-    (geometry.Sphere(CENTRE, RADIUS), 4.0 / 3.0 * np.pi * RADIUS**3 / DX**3),
-    (geometry.Sphere(CENTRE[:2], RADIUS), np.pi * RADIUS**2 / DX**2),
-    (geometry.Cylinder(CENTRE, 0.2, 0.6, 2), np.pi * 0.2**2 * 0.6 / DX**3),
-    (geometry.Cylinder(CENTRE, 0.2, 0.6, 0), np.pi * 0.2**2 * 0.6 / DX**3),
+    (solids.Sphere(CENTRE, RADIUS), 4.0 / 3.0 * np.pi * RADIUS**3 / DX**3),
+    (solids.Sphere(CENTRE[:2], RADIUS), np.pi * RADIUS**2 / DX**2),
+    (solids.Cylinder(CENTRE, 0.2, 0.6, 2), np.pi * 0.2**2 * 0.6 / DX**3),
+    (solids.Cylinder(CENTRE, 0.2, 0.6, 0), np.pi * 0.2**2 * 0.6 / DX**3),
 ], ids=["sphere", "disc", "cylinder_z", "cylinder_x"])
-def test_a_solid_fills_with_one_lattice_site_per_cell_of_its_volume(solid: geometry.SolidBody, volume: float) -> None:
+def test_a_solid_fills_with_one_lattice_site_per_cell_of_its_volume(solid: solids.SolidBody, volume: float) -> None:
     # The sites whose centres lie inside: the cells the surface cuts (about 3 dx / R = 20 % of a
     # ball's) count in or out by their centres, and their errors mostly cancel. Measured here:
     # sphere 14,131 sites for 14,137.2 (-0.04 %), disc 705 for 706.9 (-0.26 %), cylinders 9,360
@@ -75,7 +75,7 @@ def test_a_solid_fills_with_one_lattice_site_per_cell_of_its_volume(solid: geome
 
 
 def test_sphere_rows_lie_inside_within_their_layers_and_mirror_out_along_the_radius() -> None:
-    sphere = geometry.Sphere(CENTRE, RADIUS)
+    sphere = solids.Sphere(CENTRE, RADIUS)
     rows = sphere.particles(DX, LAYERS, "half_spacing")
     depth = depth_below_sphere(rows)
     assert depth.min() > 0.0 and depth.max() < LAYERS * DX
@@ -97,7 +97,7 @@ def test_cylinder_rows_leave_an_open_cap_without_wall_and_never_mirror_across_it
     # A pile standing on the floor (z = 0): rows under its mantle and its top, none over its open
     # bottom (the floor's own rows lie below it).
     radius, length = 0.2, 0.6
-    pile = geometry.Cylinder(np.array([0.503, 0.511, 0.3]), radius, length, 2, ("bottom",))
+    pile = solids.Cylinder(np.array([0.503, 0.511, 0.3]), radius, length, 2, ("bottom",))
     rows = pile.particles(DX, LAYERS, "half_spacing")
     across = np.sqrt(((rows[:, :2] - pile.centre[:2]) ** 2).sum(axis=1))
     depth = np.minimum(radius - across, length - rows[:, 2])  # below the mantle or the top
@@ -126,7 +126,7 @@ def test_a_solid_displaces_the_fluid_of_a_block_it_stands_in(wall: dict[str, Any
     f = sim.state.fields
     fluid = f["x"][f["kind"] == FLUID]
     block = geometry.filled_box([0.3, 0.3, 0.4], [0.7, 0.7, 0.6], 0.05)
-    solid = resolve(data).scene.walls[0].shape()
+    solid = resolve(data).scene.walls[0].wall()
     assert len(fluid) == int((~solid.inside(block)).sum()) < len(block)
     assert not solid.inside(fluid).any()
 
@@ -139,7 +139,7 @@ def test_a_polygon_holds_the_lattice_sites_matplotlib_finds_inside_it() -> None:
 
     mound = np.array([[0.0, 0.0], [0.6, 0.2], [0.8, 0.2], [0.9, 0.35], [1.1, 0.35], [1.5, 0.0]]) + [0.0031, 0.0017]
     for vertices in (SEA_WALL, mound):
-        wall = geometry.Polygon(vertices)
+        wall = solids.Polygon(vertices)
         sites = geometry.origin_lattice(*wall.bounds(), DX)
         np.testing.assert_array_equal(wall.inside(sites), Outline(vertices).contains_points(sites))
         assert wall.inside(sites).sum() > 0.9 * len(wall.fill(DX)) > 0
@@ -150,7 +150,7 @@ def test_polygon_rows_lie_inside_within_their_layers_and_mirror_out_across_the_n
     # through its nearest edge point, except near the toe's 18 degree vertex, where the image of
     # a row under the slope can cross the bottom edge back in (as at any vertex sharper than a
     # right angle; there a sea wall stands on the flume's floor, whose walls lie below it).
-    wall = geometry.Polygon(SEA_WALL)
+    wall = solids.Polygon(SEA_WALL)
     rows = wall.particles(DX, 3, "half_spacing")
     depth, closest, normal = wall.nearest(rows)
     assert wall.inside(rows).all() and depth.max() < 3 * DX
@@ -178,8 +178,8 @@ def test_a_mesh_cube_fills_and_walls_as_the_same_box(tmp_path: Path) -> None:
     box = {"lower": lower.tolist(), "upper": upper.tolist()}
     as_mesh = particles(scene([{"surface": cube}]))["x"]
     np.testing.assert_allclose(by_position(as_mesh), by_position(particles(scene([{"box": box}]))["x"]), atol=1e-12)
-    surface = geometry.Surface(geometry.load_surface(cube))
-    obstacle = geometry.ObstacleWall(lower, upper)
+    surface = solids.Surface(files.load_surface(cube))
+    obstacle = solids.ObstacleWall(lower, upper)
     rows = by_position(surface.particles(DX, LAYERS, "half_spacing"))
     expected = by_position(obstacle.particles(DX, LAYERS, "half_spacing"))
     np.testing.assert_allclose(rows, expected, atol=1e-12)
@@ -202,7 +202,7 @@ def test_a_mesh_sphere_fills_and_walls_as_the_sphere_but_for_its_facets(tmp_path
     sag = RADIUS - np.abs(np.einsum("ij,ij->i", ball.triangles_center - CENTRE, ball.face_normals)).min()
     assert sag < 0.02 * DX
     path = write_mesh(tmp_path / "ball.stl", ball)
-    surface, sphere = geometry.Surface(geometry.load_surface(path)), geometry.Sphere(CENTRE, RADIUS)
+    surface, sphere = solids.Surface(files.load_surface(path)), solids.Sphere(CENTRE, RADIUS)
 
     def differing(a: np.ndarray, b: np.ndarray) -> np.ndarray:
         keys_a, keys_b = ({tuple(k) for k in np.round(p / DX - 0.5).astype(int)} for p in (a, b))
@@ -247,7 +247,7 @@ def test_geometry_files_are_found_from_the_config_folder_and_the_resolved_config
     (tmp_path / "resolved.yaml").write_text(cfg.to_yaml())  # as a run folder's config.yaml
     again = sphfw.load_config(tmp_path / "resolved.yaml")
     assert again.to_yaml() == cfg.to_yaml()
-    assert [t.shape().open_sides for t in again.scene.walls] == [("top",), ("bottom",), ()]  # defaults kept
+    assert [t.wall().open_sides for t in again.scene.walls] == [("top",), ("bottom",), ()]  # defaults kept
 
 
 def test_a_missing_mesh_library_is_a_config_error_naming_the_extra(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
@@ -292,16 +292,16 @@ TANK = {"inner": {"lower": [0.0, 0.0, 0.0], "upper": [1.0, 1.0, 1.0]}}
     ([{"points": "{device}"}], [], 3, r"scene.fluid.0.points: .*zero.npy: not a regular file"),
     ([{"cylinder": {"centre": [0, 0], "radius": 0.1, "length": 0.2}}], [], 2, r"scene.fluid.0.cylinder: cylinders are 3D"),
     ([{"sphere": {"centre": [0, 0], "radius": 0.1}}], [], 3, r"scene.fluid.0.sphere.centre: needs 3 coordinates"),
-    ([{**BOX, "sphere": {"centre": [0, 0, 0], "radius": 0.1}}], [], 3, r"scene.fluid.0: give exactly one of box, sphere"),
-    ([{"sphere": {"centre": [0, 0, 0], "radius": 0.1}, "shape": "ellipsoid"}], [], 3, r"scene.fluid.0.shape: applies to a box"),
+    ([{**BOX, "sphere": {"centre": [0, 0, 0], "radius": 0.1}}], [], 3, r"scene.fluid.0: a fluid block gives exactly one of box \(a box\), sphere"),
+    ([{"sphere": {"centre": [0, 0, 0], "radius": 0.1}, "shape": "ellipsoid"}], [], 3, r"scene.fluid.0.shape: unknown key 'shape'.* \(allowed: dx, density, pressure, velocity, material, sphere\)"),
     ([BOX], [TANK, {"sphere": {"centre": [0.5, 0.5, 0.5], "radius": 0.1}, "open": ["bottom"]}], 3,
-     r"scene.walls.1.open: applies to box walls \(inner\), obstacles and cylinders, not to a sphere"),
+     r"scene.walls.1.open: unknown key 'open' \(allowed: layers, velocity, motion, sphere\)"),
     ([BOX], [{"cylinder": {"centre": [0.5, 0.5, 0.5], "radius": 0.1, "length": 0.2}, "open": ["left"]}], 3,
      r"scene.walls.0.open: \['left'\] are not end caps of a cylinder along z \(its caps: bottom, top\)"),
     ([BOX], [{"obstacle": {"lower": [0.5, 0.5, 0.5], "upper": [0.6, 0.6, 0.6]},
               "open": ["left", "right", "back", "front", "bottom", "top"]}], 3, r"scene.walls.0.open: an obstacle needs"),
     ([BOX], [TANK, {"sphere": {"centre": [0.5, 0.5, 0.5], "radius": 0.1}, "inner": TANK["inner"]}], 3,
-     r"scene.walls.1: give exactly one of inner"),
+     r"scene.walls.1: a wall entry gives exactly one of inner \(a box\), obstacle"),
     ([BOX], [{"polygon": [[0, 0, 0], [1, 0, 0], [0, 1, 0]]}], 3, r"scene.walls.0.polygon: polygons bound 2D solids"),
     ([{"polygon": [[0, 0], [1, 0]]}], [], 2, r"scene.fluid.0.polygon: needs at least three vertices"),
     ([{"polygon": [[0, 0], [1, 0], [2, 0]]}], [], 2, r"scene.fluid.0.polygon: the vertices enclose no area"),

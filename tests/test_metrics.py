@@ -75,7 +75,7 @@ def test_taylor_green_velocity_metric_is_the_relative_l2_error_of_the_field() ->
 def test_the_poiseuille_series_solution_matches_a_finite_difference_one() -> None:
     """The start-up series against an explicit finite-difference solution of u_t = F + nu u_yy,
     u = 0 on both no-slip lines: a check independent of the series' coefficients."""
-    from sphfw_std.metrics.poiseuille_profile import start_up_velocity
+    from sphfw_std.metric.poiseuille_profile import start_up_velocity
 
     width, force, nu = 1e-3, 2e-4, 1e-6
     cells = 200
@@ -98,7 +98,7 @@ def test_the_poiseuille_series_solution_matches_a_finite_difference_one() -> Non
 def test_the_poiseuille_metric_measures_the_rms_profile_error_against_the_no_slip_lines() -> None:
     dx = 2.5e-5  # the shipped channel: 1 mm wide, 40 particles across
     cfg = sphfw.load_config(CONFIGS / "poiseuille_2d.yaml")
-    from sphfw_std.metrics.poiseuille_profile import start_up_velocity
+    from sphfw_std.metric.poiseuille_profile import start_up_velocity
 
     y = np.arange(0.5 * dx, 1e-3, dx)
     t, force, nu = 0.6, 2e-4, 1e-6

@@ -8,8 +8,8 @@ from conftest import small_tank
 from helpers import hydrostatic_tank_run, simulation
 from test_adami_walls import slide
 
-from sphfw import geometry
 from sphfw.particles import BOUNDARY, FLUID
+from sphfw.scene import geometry
 
 DX = 0.05
 WIDTH = 0.6

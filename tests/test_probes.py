@@ -116,7 +116,7 @@ def test_walls_enter_the_interpolation_only_where_they_take_part_in_the_sums() -
     probe = "output.probes={a: {point: [1.0, 1.0]}, b: {point: [1.0, 1.0], include_walls: true}}"
     for boundary, default in (("dynamic_particles", True), ("monaghan_repulsive", False)):
         cfg = load_config(CONFIG, [probe, f"physics.boundary={boundary}"])
-        probes = Probes.from_config(cfg, {"x": np.zeros((1, 2)), "p": np.zeros(1)})
+        probes = Probes.of(cfg.output, cfg.plugins["boundary"], {"x": np.zeros((1, 2)), "p": np.zeros(1)}, cfg.source)
         assert probes.include_walls == {"a": default, "b": True}
 
 

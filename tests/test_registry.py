@@ -141,10 +141,10 @@ def test_a_command_imports_only_the_plugins_it_uses(tmp_path: Path) -> None:
     path = tmp_path / "scene.yaml"
     path.write_text(yaml.safe_dump(small_tank(kernel="wendland_c2", eos="linear")))
     modules = imported_by(tmp_path, "validate", str(path))
-    assert {"sphfw_std.kernels.wendland_c2", "sphfw_std.eos.linear", "sphfw_std.integrators.symplectic"} <= set(modules)
-    assert not {"sphfw_std.eos.jwl", "sphfw_std.eos.tait", "sphfw_std.kernels.cubic_spline",
-                "sphfw_std.metrics.shock_tube_l1"} & set(modules), modules
-    assert {"sphfw_std.eos.jwl", "sphfw_std.metrics.shock_tube_l1"} <= set(imported_by(tmp_path, "plugins"))
+    assert {"sphfw_std.kernel.wendland_c2", "sphfw_std.eos.linear", "sphfw_std.integrator.symplectic"} <= set(modules)
+    assert not {"sphfw_std.eos.jwl", "sphfw_std.eos.tait", "sphfw_std.kernel.cubic_spline",
+                "sphfw_std.metric.shock_tube_l1"} & set(modules), modules
+    assert {"sphfw_std.eos.jwl", "sphfw_std.metric.shock_tube_l1"} <= set(imported_by(tmp_path, "plugins"))
 
 
 def imported_modules(path: Path) -> list[str]:
@@ -173,6 +173,16 @@ def test_plugins_import_nothing_of_sphfw_but_its_sdk() -> None:
                  if name.split(".")[0] == "sphfw" and name != "sphfw.sdk" and not name.startswith("sphfw.sdk.")]
     assert not offenders
     assert any("sphfw.sdk" in imported_modules(p) for p in (REPO / "plugins").rglob("*.py"))
+
+
+def test_builtin_plugin_folders_are_named_after_their_family() -> None:
+    """One rule for the layout: the plugins of family F live in ``sphfw_std/F/``."""
+    import tomllib
+
+    groups = tomllib.loads((REPO / "pyproject.toml").read_text())["project"]["entry-points"]
+    misplaced = [f"{group}: {value}" for group, entries in groups.items() for value in entries.values()
+                 if value.startswith("sphfw_std.") and value.split(".")[1] != group.removeprefix("sphfw.")]
+    assert not misplaced
 
 
 def test_builtin_plugins_are_declared_as_entry_points_in_pyproject() -> None:

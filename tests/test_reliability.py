@@ -60,7 +60,7 @@ def test_an_import_path_in_a_config_is_refused_without_importing_it(tmp_path: Pa
     # with --allow-import the module is imported, and still has to be a plugin of the family
     result = sphfw_cli("validate", "--allow-import", str(tmp_path / "bad.yaml"))  # os:system, written last
     assert result.exit_code == 2 and "'os:system' is not a sphfw kernel plugin class" in result.stderr
-    trusted = write(tmp_path / "trusted.yaml", small_tank(kernel="sphfw_std.kernels.wendland_c2:WendlandC2"))
+    trusted = write(tmp_path / "trusted.yaml", small_tank(kernel="sphfw_std.kernel.wendland_c2:WendlandC2"))
     assert sphfw_cli("validate", str(trusted)).exit_code == 2
     assert sphfw_cli("validate", "--allow-import", str(trusted)).exit_code == 0
 

@@ -10,7 +10,8 @@ from helpers import simulation
 
 from sphfw.config import resolve
 from sphfw.particles import FLUID
-from sphfw.simulation import Simulation, build_particles, scene_context
+from sphfw.scene.build import build_scene
+from sphfw.simulation import Simulation
 
 
 def expanding_patch(smoothing: dict, blocks: list | None = None, **physics: object) -> Simulation:  # type: ignore[type-arg]
@@ -120,7 +121,7 @@ def test_h_max_defaults_to_four_times_the_start_volume(smoothing: dict) -> None:
         cfg = resolve({"scene": scene, "physics": {"density": "summation", "smoothing_length": smoothing,
                                                    "eos": {"name": "tait", "c0": 10.0}},
                        "run": {"t_end": 1.0}, "output": {"every": 1.0}}, source="test")
-        return build_particles(cfg, scene_context(cfg))  # the plugins' start() included
+        return build_scene(cfg.scene_spec()).fields  # the plugins' start() included
 
     f = start({"dimension": 1, "dx": 0.01, "fluid": [{"box": {"lower": [0.0], "upper": [0.5]}},
                                                      {"box": {"lower": [0.5], "upper": [1.0]}, "dx": 0.02}]})

@@ -9,10 +9,10 @@ from helpers import hydrostatic_tank_run, simulation
 from scipy.spatial import cKDTree
 
 import sphfw
-from sphfw import geometry
 from sphfw.config import resolve
 from sphfw.errors import ConfigError
 from sphfw.particles import BOUNDARY, FLUID
+from sphfw.scene import geometry, solids
 
 TANK = [[0.0, 1.5], [0.0, 0.0], [1.0, 0.0], [1.0, 1.5]]  # down the left wall, along the floor, up the right
 DX = 0.05
@@ -93,11 +93,11 @@ def test_free_slip_ghosts_of_an_oblique_wall_keep_the_tangential_velocity() -> N
 
 
 @pytest.mark.parametrize(("wall", "message"), [
-    ({"polyline": [[0.0, 0.0], [1.0, 0.0]], "inner": {"lower": [0, 0], "upper": [1, 1]}}, "give exactly one of inner"),
-    ({"layers": 3}, "give exactly one of inner"),
+    ({"polyline": [[0.0, 0.0], [1.0, 0.0]], "inner": {"lower": [0, 0], "upper": [1, 1]}}, "a wall entry gives exactly one of inner"),
+    ({"layers": 3}, "a wall entry gives exactly one of inner"),
     ({"polyline": [[0.0, 0.0]]}, r"scene.walls.0.polyline: needs at least two vertices"),
     ({"polyline": [[0.0, 0.0], [0.0, 0.0]]}, "two consecutive vertices coincide"),
-    ({"polyline": [[0.0, 0.0], [1.0, 0.0]], "open": ["top"]}, r"scene.walls.0.open: applies to box walls"),
+    ({"polyline": [[0.0, 0.0], [1.0, 0.0]], "open": ["top"]}, r"scene.walls.0.open: unknown key 'open' \(allowed: layers, velocity, motion, polyline, side\)"),
 ])
 def test_a_bad_polyline_wall_is_refused_with_its_key_path(wall: dict, message: str) -> None:  # type: ignore[type-arg]
     data = {"scene": {"dimension": 2, "dx": DX, "fluid": [{"box": {"lower": [0.3, 0.5], "upper": [0.7, 0.9]}}],
@@ -180,7 +180,7 @@ def test_fluid_dropped_on_a_tilted_plane_stays_on_it_and_runs_down_it() -> None:
     assert moved[0] < -0.01 and moved[2] < 0.0
 
 
-OBSTACLE = geometry.ObstacleWall(np.array([0.4, 0.0]), np.array([0.6, 0.3]), ("bottom",))
+OBSTACLE = solids.ObstacleWall(np.array([0.4, 0.0]), np.array([0.6, 0.3]), ("bottom",))
 
 
 @pytest.mark.parametrize(("first_row", "depths"), [("half_spacing", [0.5, 1.5]), ("on_boundary", [0.0, 1.0])])

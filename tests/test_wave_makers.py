@@ -170,7 +170,7 @@ def still_tank() -> tuple[Any, Probes]:
     data = small_tank(dx=0.02, depth=0.3, width=0.6, kernel={"name": "wendland_c2", "h_factor": 1.5})
     data["output"]["probes"] = GAUGES
     sim = simulation(data)
-    return sim, Probes.from_config(sim.cfg, sim.state.fields)
+    return sim, Probes.of(sim.cfg.output, sim.boundary, sim.state.fields, sim.cfg.source)
 
 
 def test_an_elevation_gauge_reads_the_still_water_level(still_tank: tuple[Any, Probes]) -> None:

@@ -32,6 +32,7 @@ from pydantic_core import to_jsonable_python
 
 from sphfw.config import DEFAULT_PLUGINS, TopLevel
 from sphfw.registry import ALL_FAMILIES, FAMILIES, PluginInfo, Registry, get_registry
+from sphfw.scene.union import union_members
 
 REFERENCE_DIR = "reference"
 NAV_PLACEHOLDER = f"{REFERENCE_DIR}/index.md"
@@ -123,6 +124,11 @@ def model_of(annotation: Any) -> type[BaseModel] | None:
 def type_text(annotation: Any, link: Linker | None = None) -> str:
     """A field's type in words: ``float or null``, ``one of `mean_h`, `mean_kernel```, ``list of float``."""
     origin, args = typing.get_origin(annotation), typing.get_args(annotation)
+    members = union_members(annotation)
+    if members is not None:
+        return "one of " + ", ".join(type_text(model, link) for model in members.values())
+    if origin is typing.Annotated:
+        return type_text(args[0], link)
     if annotation is type(None):
         return "null"
     if origin in (typing.Union, types.UnionType):
@@ -170,19 +176,23 @@ def _escaped(text: str) -> str:
     return re.sub(r"([\\`*_\[\]|])", r"\\\1", text)
 
 
-def parameter_table(model: type[BaseModel], anchors: dict[str, str] | None = None) -> list[str]:
+def parameter_table(model: type[BaseModel], anchors: dict[type[BaseModel], str] | None = None) -> list[str]:
     """The rows of a model's table. A field holding a nested model (a section) has no unit, and
-    links to that section's table when ``anchors`` (field name -> anchor) names it."""
+    links to that section's table when ``anchors`` (model -> anchor) names it."""
     if not model.model_fields:
         return ["No parameters."]
+    known = anchors or {}
+
+    def link(nested: type[BaseModel]) -> str:
+        return f"[{nested.__name__}](#{known[nested]})" if nested in known else nested.__name__
+
     rows = ["| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
     for name, field in model.model_fields.items():
         section = model_of(field.annotation) is not None
-        anchor = (anchors or {}).get(name)
-        link = (lambda nested, anchor=anchor: f"[{nested.__name__}](#{anchor})") if anchor else None
         unit = "" if section else (unit_of(field) or NO_UNIT)
         default = default_text(field)
-        values = (f"`{name}`", type_text(field.annotation, link), default if default in PLAIN_DEFAULTS else f"`{default}`",
+        values = (f"`{name}`", type_text(field.annotation, link if anchors else None),
+                  default if default in PLAIN_DEFAULTS else f"`{default}`",
                   bounds_text(field), unit, cell(description_of(model, name)))
         rows.append("| " + " | ".join(values) + " |")
     return rows
@@ -242,18 +252,34 @@ def family_page(registry: Registry, family: str) -> str:
     return "\n".join(lines)
 
 
-def core_sections(model: type[BaseModel], path: str = "") -> list[tuple[str, type[BaseModel], dict[str, str]]]:
-    """(key path, model, its fields' section anchors) of ``model`` and every model nested in it,
-    depth first; a list of models gets ``[k]`` (``scene.fluid[k].box``), a mapping ``.<name>``."""
-    children: list[tuple[str, str, type[BaseModel]]] = []
+def nested_models(annotation: Any) -> dict[str, type[BaseModel]]:
+    """The models a field holds (directly, as ``Model | None``, in a list or a mapping), by the
+    key that chooses each in a keyed union (``box``, ``sphere``, ...), "" for a plain model."""
+    members = union_members(annotation)
+    if members is not None:
+        return members
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return {"": annotation}
+    for arg in typing.get_args(annotation):
+        found = nested_models(arg)
+        if found:
+            return found
+    return {}
+
+
+def core_sections(model: type[BaseModel], path: str = "") -> list[tuple[str, type[BaseModel], dict[type[BaseModel], str]]]:
+    """(key path, model, its nested models' section anchors) of ``model`` and every model nested
+    in it, depth first; a list of models gets ``[k]`` (``scene.fluid[k]``), a mapping ``.<name>``,
+    and each model of a keyed union the key that chooses it (``scene.walls[k] with inner``)."""
+    children: list[tuple[str, type[BaseModel]]] = []
     for name, field in model.model_fields.items():
-        nested = model_of(field.annotation)
-        if nested is not None and nested is not model:
+        for key, nested in nested_models(field.annotation).items():
+            if nested is model:
+                continue
             entry = {list: "[k]", dict: ".<name>"}.get(typing.get_origin(field.annotation), "")
-            key = (f"{path}.{name}" if path else name) + entry
-            children.append((name, key, nested))
-    found = [(path, model, {name: github_slug(key) for name, key, _ in children})]
-    for _, key, nested in children:
+            children.append(((f"{path}.{name}" if path else name) + entry + (f" with {key}" if key else ""), nested))
+    found = [(path, model, {nested: github_slug(key) for key, nested in children})]
+    for key, nested in children:
         found += core_sections(nested, key)
     return found
 

@@ -23,7 +23,8 @@ import math
 import numpy as np
 from pydantic import Field
 
-from sphfw.sdk import EOSPlugin, InitialConditionPlugin, Parameters, SceneContext
+from sphfw.sdk import EOSPlugin, Parameters, SceneContext
+from sphfw_std.initial_condition._hydrostatic_start import HydrostaticStart
 
 
 class InterfaceWaveParameters(Parameters):
@@ -34,7 +35,7 @@ class InterfaceWaveParameters(Parameters):
     origin: float = Field(0.0, json_schema_extra={"unit": "m"}, description="x0, where the interface rises fastest (m)")
 
 
-class InterfaceWave(InitialConditionPlugin):
+class InterfaceWave(HydrostaticStart):
     __doc__ = __doc__
     Parameters = InterfaceWaveParameters
 

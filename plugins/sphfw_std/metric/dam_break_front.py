@@ -34,7 +34,7 @@ class DamBreakFront(MetricPlugin):
 
     def measure(self, run: Any, cfg: Any) -> float:
         scene = cfg.scene
-        box = scene.fluid[0].box
+        box = getattr(scene.fluid[0], "box", None)
         if scene.gravity is None or scene.dimension < 2 or box is None:
             raise ConfigError("metric dam_break_front: needs a 2D or 3D scene with gravity and a box of fluid first "
                               "in scene.fluid (the column)")

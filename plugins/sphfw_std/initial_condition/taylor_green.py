@@ -14,7 +14,8 @@ import math
 import numpy as np
 from pydantic import Field
 
-from sphfw.sdk import EOSPlugin, InitialConditionPlugin, Parameters, SceneContext
+from sphfw.sdk import EOSPlugin, Parameters, SceneContext
+from sphfw_std.initial_condition._hydrostatic_start import HydrostaticStart
 
 
 class TaylorGreenParameters(Parameters):
@@ -25,7 +26,7 @@ class TaylorGreenParameters(Parameters):
                                 json_schema_extra={"unit": "m"}, description="x, y of the box's lower corner (m)")
 
 
-class TaylorGreen(InitialConditionPlugin):
+class TaylorGreen(HydrostaticStart):
     __doc__ = __doc__
     Parameters = TaylorGreenParameters
     dimensions = (2, 3)

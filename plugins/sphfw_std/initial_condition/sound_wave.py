@@ -10,7 +10,8 @@ import math
 import numpy as np
 from pydantic import Field
 
-from sphfw.sdk import EOSPlugin, InitialConditionPlugin, Parameters, SceneContext
+from sphfw.sdk import EOSPlugin, Parameters, SceneContext
+from sphfw_std.initial_condition._hydrostatic_start import HydrostaticStart
 
 
 class SoundWaveParameters(Parameters):
@@ -19,7 +20,7 @@ class SoundWaveParameters(Parameters):
     origin: float = Field(0.0, json_schema_extra={"unit": "m"}, description="x0 (m)")
 
 
-class SoundWave(InitialConditionPlugin):
+class SoundWave(HydrostaticStart):
     __doc__ = __doc__
     Parameters = SoundWaveParameters
 

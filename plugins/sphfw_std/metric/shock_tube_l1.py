@@ -54,7 +54,7 @@ def _states(cfg: Any) -> tuple[tuple[float, float, float], tuple[float, float, f
     """(rho, u, p) left and right, and the diaphragm's x, from the scene's two fluid blocks."""
     scene = cfg.scene
     refused = ConfigError("metric shock_tube_l1: needs a 1D scene of two adjacent fluid boxes, each with its pressure")
-    if scene.dimension != 1 or len(scene.fluid) != 2 or any(b.box is None or b.pressure is None for b in scene.fluid):
+    if scene.dimension != 1 or len(scene.fluid) != 2 or any(getattr(b, "box", None) is None or b.pressure is None for b in scene.fluid):
         raise refused
     blocks = sorted(scene.fluid, key=lambda block: block.box.lower[0])
     if not np.isclose(blocks[0].box.upper[0], blocks[1].box.lower[0]):

@@ -48,7 +48,7 @@ class PoiseuilleProfile(MetricPlugin):
     def measure(self, run: Any, cfg: Any) -> float:
         scene = cfg.scene
         nu = getattr(cfg.plugins["viscosity"].params, "nu", None)
-        boxes = [wall.inner for wall in scene.walls if wall.inner is not None]
+        boxes = [wall.inner for wall in scene.walls if getattr(wall, "inner", None) is not None]
         if nu is None or not boxes or scene.gravity is None or scene.dimension < 2:
             raise ConfigError("metric poiseuille_profile: needs a channel (a walls entry with inner), "
                               "gravity along x and a viscosity with nu")

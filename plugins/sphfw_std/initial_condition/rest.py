@@ -1,0 +1,10 @@
+"""Fluid at rest: zero velocity, and under gravity the hydrostatic pressure when
+``scene.hydrostatic_start`` is set (sphfw_std.theory.hydrostatics: the depth below the fluid
+surface over each particle)."""
+from __future__ import annotations
+
+from sphfw_std.initial_condition._hydrostatic_start import HydrostaticStart
+
+
+class Rest(HydrostaticStart):
+    __doc__ = __doc__

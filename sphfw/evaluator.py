@@ -1,0 +1,116 @@
+"""The evaluator: calls a scheme's compiled passes on the particles, in order, and owns the
+neighbour lists they walk (rebuilt by the neighbour search plugin when a pair could be missing)."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from .assembly import CompiledScheme, PassPlan
+from .errors import InstabilityError
+from .neighbours import NeighbourList, build_neighbour_list, is_valid
+from .particles import BOUNDARY, FLUID, OUTSIDE, State
+from .plugin import MIRROR_FIELD, NeighbourSearchPlugin
+
+
+def padded(values: tuple[Any, ...]) -> tuple[Any, ...]:
+    """Run-time parameters as a non-empty float tuple (one numba type per length); a tuple of
+    such tuples for a slot with one plugin per material."""
+    return tuple(padded(v) if isinstance(v, tuple) else float(v) for v in values) or (0.0,)
+
+
+@dataclass
+class Evaluator:
+    """Calls the compiled passes: fills ``state.rates`` for the current ``state.fields``."""
+
+    scheme: CompiledScheme
+    search: NeighbourSearchPlugin
+    kernel_sigma: float
+    kernel_support: float
+    skin: float
+    lower: np.ndarray
+    period: np.ndarray
+    params: list[tuple[float, ...]]
+    gravity: tuple[float, ...]
+    intervals: dict[str, int] = field(default_factory=dict)
+    """Family -> steps between two runs of its periodic passes."""
+    scratch: dict[str, np.ndarray] = field(default_factory=dict)
+    """Where sum passes write their fields until every particle is done (one array per field)."""
+    neighbours: NeighbourList | None = None
+    mirror_neighbours: NeighbourList | None = None
+    """The fluid near each wall particle's mirror point, rebuilt with ``neighbours``: a mirror point
+    moves only with its wall particle, whose displacement the Verlet list's check includes; for
+    ``mirror_fluid`` terms."""
+    rebuilds: int = 0
+    stepped: list[int] = field(default_factory=list)
+    """Indices into ``params`` of the plugins that take the step size as a last parameter."""
+    time_step: float = 0.0
+    """Size of the step being taken (the last one between steps), for the ``stepped`` plugins."""
+    timed: list[int] = field(default_factory=list)
+    """Indices into ``params`` of the plugins that take the simulated time as a last parameter."""
+    time: float = 0.0
+    """Simulated time of the evaluations: mid-step during a step, the state's time between steps."""
+
+    def support_radius(self, h: np.ndarray) -> float:
+        """The largest kernel support radius of any particle (what the search must cover)."""
+        radius = self.kernel_support * float(h[0] if self.scheme.source.uniform_h else h.max())
+        if not np.isfinite(radius):
+            raise InstabilityError("non-finite smoothing length")
+        return radius
+
+    def neighbour_list(self, fields: dict[str, np.ndarray]) -> NeighbourList:
+        """The Verlet list, rebuilt once a pair within the support could be missing from it."""
+        x = fields["x"]
+        radius = self.support_radius(fields["h"])
+        if self.neighbours is None or not is_valid(self.neighbours, x, radius, self.period):
+            active = fields["kind"] != OUTSIDE
+            self.neighbours = build_neighbour_list(self.search.find, x, radius, self.skin, self.lower, self.period, active)
+            self.rebuilds += 1
+            if MIRROR_FIELD in fields:
+                kind = fields["kind"]
+                start, index = self.search.near_points(fields[MIRROR_FIELD], kind == BOUNDARY, x, radius + self.skin,
+                                                self.lower, self.period, kind == FLUID)
+                self.mirror_neighbours = NeighbourList(start, index, self.neighbours.x_built, radius, self.skin)
+        return self.neighbours
+
+    def pass_arguments(self, fields: dict[str, np.ndarray]) -> dict[str, list[Any]]:
+        """The leading arguments of the compiled passes, for each neighbour list a pass may walk."""
+        nl = self.neighbour_list(fields)
+        common: list[Any] = [fields[name] for name in self.scheme.source.fields]
+        params = list(self.params)
+        for k in self.stepped:
+            params[k] = params[k] + (self.time_step,)
+        for k in self.timed:
+            params[k] = params[k] + (self.time,)
+        lists = {"particles": nl, "mirrors": self.mirror_neighbours or nl}
+        return {kind: common + [lst.start, lst.index, self.period, self.kernel_sigma, *params] for kind, lst in lists.items()}
+
+    def run_passes(self, passes: list[PassPlan], fields: dict[str, np.ndarray], arguments: dict[str, list[Any]]) -> None:
+        """Call sum and particle passes in order; a sum pass's fields change once it is done."""
+        for plan in passes:
+            compiled = getattr(self.scheme.module, plan.name)
+            common = arguments[plan.neighbours]
+            if plan.kind == "particle":
+                compiled(*common)
+                continue
+            outputs = [self.scratch[t] for t in plan.targets]
+            compiled(*common, *outputs)
+            for target, new in zip(plan.targets, outputs):
+                np.copyto(fields[target], new)
+
+    def __call__(self, state: State) -> None:
+        f = state.fields
+        arguments = self.pass_arguments(f)
+        *passes, force = self.scheme.source.passes
+        self.run_passes(passes, f, arguments)
+        r = state.rates
+        getattr(self.scheme.module, force.name)(*arguments["particles"], self.gravity, r["dv"],
+                                                *(r[t] for t in force.targets), r["nn"], r["rmin"])
+
+    def run_periodic(self, state: State) -> None:
+        """Run the periodic passes due after ``state.step`` steps (a density filter every N steps)."""
+        for family, passes in self.scheme.source.periodic.items():
+            if state.step % self.intervals[family] == 0:
+                f = state.fields
+                self.run_passes(passes, f, self.pass_arguments(f))
