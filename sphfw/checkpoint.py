@@ -95,13 +95,18 @@ def write_checkpoint(path: Path, sim: Simulation, books: RunBookkeeping, config_
 
 
 def _config_changes(saved: str, current: str) -> list[str]:
-    """Dotted keys whose values differ between two resolved configs."""
+    """Dotted keys whose values differ between two resolved configs, into lists of the same
+    length (``scene.walls.0.inner.upper``); a key one side leaves out equals a null on the other
+    (a resolved config of an earlier version listed every wall shape key, null but one)."""
     changes: list[str] = []
 
     def walk(a: Any, b: Any, path: tuple[str, ...]) -> None:
         if isinstance(a, dict) and isinstance(b, dict):
             for key in sorted(set(a) | set(b), key=str):
                 walk(a.get(key), b.get(key), (*path, str(key)))
+        elif isinstance(a, list) and isinstance(b, list) and len(a) == len(b):
+            for k, (x, y) in enumerate(zip(a, b)):
+                walk(x, y, (*path, str(k)))
         elif a != b and path[:2] not in RESUMABLE_CHANGES:
             changes.append(".".join(path))
 

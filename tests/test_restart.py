@@ -147,3 +147,14 @@ def test_resume_refuses_a_config_that_computes_something_else(unstopped: Path, t
         run(changed, tmp_path / "run", resume=True)
     with pytest.raises(ConfigError, match="holds no checkpoint"):
         run(longer, unstopped, resume=True)
+
+
+def test_config_changes_are_named_down_to_the_list_entry_and_a_left_out_key_is_a_null() -> None:
+    from sphfw.checkpoint import _config_changes
+
+    before = "scene: {walls: [{inner: {lower: [0, 0], upper: [1, 1]}, polyline: null, layers: 3}]}\n"
+    assert _config_changes(before, "scene: {walls: [{inner: {lower: [0, 0], upper: [1, 1]}, layers: 3}]}\n") == []
+    assert _config_changes(before, "scene: {walls: [{inner: {lower: [0, 0], upper: [1, 2]}, layers: 3}]}\n") == [
+        "scene.walls.0.inner.upper.1"]
+    assert _config_changes(before, "scene: {walls: []}\n") == ["scene.walls"]
+

@@ -148,9 +148,9 @@ class PolylineWallEntry(WallEntry):
     polyline: list[list[float]] = Field(
         json_schema_extra={"unit": "m"},
         description="2D: the vertices (m) of a wall line, e.g. a sloping beach; the walls lie on its side")
-    side: Literal["left", "right"] = Field(
-        "right", json_schema_extra={"unit": "-"},
-        description="the side of the walking direction (first vertex to last) the walls lie on")
+    side: Literal["left", "right"] | None = Field(
+        None, json_schema_extra={"unit": "-"},
+        description="the side of the walking direction (first vertex to last) the walls lie on; default right")
 
     def check_shape(self, where: str, dim: int, base: Path) -> None:
         if dim != 2:
@@ -161,7 +161,7 @@ class PolylineWallEntry(WallEntry):
             raise ConfigError(f"{where}: two consecutive vertices coincide")
 
     def wall(self) -> geometry.Wall:
-        return geometry.PolylineWall(np.asarray(self.polyline, dtype=float), self.side)
+        return geometry.PolylineWall(np.asarray(self.polyline, dtype=float), self.side or "right")
 
 
 class PlaneWallEntry(WallEntry):
