@@ -10,15 +10,13 @@ from __future__ import annotations
 import copy
 import difflib
 import sys
-import types
-import typing
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import yaml
-from pydantic import BaseModel, Field, ValidationError
+from pydantic import Field, ValidationError
 
 from .errors import ConfigError
 from .materials import MaterialEnergy, MaterialEOS
@@ -35,8 +33,8 @@ from .probes import Probes
 from .registry import FAMILIES, Registry, get_registry
 from .scene.build import BuiltScene, SceneSpec, build_scene
 from .scene.models import Scene
-from .scene.union import union_members
 from .settings import OutputSettings, RunSettings, check_output_count, check_probes
+from .validation_messages import format_validation_error
 
 DEFAULT_PLUGINS: dict[str, str] = {
     "kernel": "cubic_spline",
@@ -88,7 +86,7 @@ class ResolvedConfig:
     """The plugins of ``scene.absorption``, in their order."""
     overrides: list[str] = field(default_factory=list)
     """The ``--set`` overrides applied to the file (a resume command repeats them)."""
-    built: BuiltScene | None = None
+    built: BuiltScene | None = field(default=None, repr=False, compare=False)
     """The scene as validation built it, until a run takes it (``take_scene``)."""
 
     def scene_spec(self) -> SceneSpec:
@@ -102,62 +100,6 @@ class ResolvedConfig:
 
     def to_yaml(self) -> str:
         return yaml.safe_dump(self.data, sort_keys=False, default_flow_style=None)
-
-
-def _format_loc(loc: tuple[Any, ...] | list[Any]) -> str:
-    return ".".join(str(part) for part in loc)
-
-
-def _walk(model: type[BaseModel], loc: tuple[Any, ...]) -> tuple[tuple[Any, ...], Any]:
-    """``loc`` as a config writes it (without the tags pydantic puts in for a keyed union: the
-    key names the model already) and the annotation it points into."""
-    current: Any = model
-    shown: list[Any] = []
-    for part in loc:
-        members = union_members(current)
-        if members is not None and part in members:
-            current = members[part]
-            continue
-        shown.append(part)
-        if isinstance(part, int):
-            continue
-        if not (isinstance(current, type) and issubclass(current, BaseModel)) or part not in current.model_fields:
-            current = None
-            continue
-        current = current.model_fields[part].annotation
-        while union_members(current) is None and typing.get_origin(current) in (list, typing.Union, types.UnionType):
-            args = [a for a in typing.get_args(current) if a is not type(None)]
-            current = args[0] if args else None
-    return tuple(shown), current
-
-
-def _allowed_keys(model: type[BaseModel], loc: tuple[Any, ...]) -> list[str]:
-    """Field names of the (nested) model that ``loc`` points into, for did-you-mean."""
-    current = _walk(model, loc)[1]
-    if isinstance(current, type) and issubclass(current, BaseModel):
-        return list(current.model_fields)
-    return []
-
-
-def format_validation_error(exc: ValidationError, model: type[BaseModel], prefix: tuple[Any, ...], source: str) -> str:
-    lines = []
-    for err in exc.errors():
-        loc = tuple(err["loc"])
-        path = _format_loc(prefix + _walk(model, loc)[0])
-        if err["type"] == "extra_forbidden":
-            allowed = _allowed_keys(model, loc[:-1])
-            text = f"unknown key {loc[-1]!r}"
-            close = difflib.get_close_matches(str(loc[-1]), allowed, n=1, cutoff=0.5)
-            if close:
-                text += f"; did you mean {close[0]!r}?"
-            if allowed:
-                text += f" (allowed: {', '.join(allowed)})"
-        elif err["type"] == "missing":
-            text = "required key is missing"
-        else:
-            text = f"{err['msg']} (got {err.get('input')!r})"
-        lines.append(f"{source}: {path}: {text}")
-    return "\n".join(lines)
 
 
 MAX_CONFIG_BYTES = 1 << 20

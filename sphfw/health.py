@@ -3,7 +3,7 @@
 After each step one pass over the particles (``fluid_reductions``) gathers what the
 checks need: the extreme fluid densities, the largest Mach number |v|/c, the closest pair (from
 the force pass's per-particle ``rmin``) and whether every evolved value is
-finite. The checks compare those few numbers with the limits of ``run.health``; only when one
+finite; the energy check reads the fluid's energy (``sphfw.diagnostics.fluid_energy``). The checks compare those few numbers with the limits of ``run.health``; only when one
 fires are the offending particles looked up, to name them. A check's action is ``fail`` (stop
 with an InstabilityError: exit code 3, the message naming the check, step, time, particle ids
 and positions; the runner keeps the snapshots written so far and dumps the state at failure to
@@ -33,7 +33,7 @@ from .settings import HealthSettings
 log = logging.getLogger("sphfw")
 
 REDUCED = ("density", "mach", "clumping", "energy", "neighbours")
-"""The checks that read ``fluid_reductions``."""
+"""The checks that read ``fluid_reductions`` (and, for the energy, ``diagnostics.fluid_energy``)."""
 NAMED_PARTICLES = 5
 """Offending particles a message names (ids and positions)."""
 H_MAX_FIELD = "h_max"

@@ -61,6 +61,7 @@ import numpy as np
 from pydantic import ConfigDict
 
 from .models import StrictModel
+from .neighbours import cell_order, point_neighbours
 
 Stage = Literal["sum", "particle", "force", "gradient"]
 Schedule = Literal["evaluation", "periodic"]
@@ -436,13 +437,15 @@ class NeighbourSearchPlugin(Plugin):
                     lower: np.ndarray, period: np.ndarray, active: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """For each point i with ``queried[i]``, the active particles of ``x`` within ``radius`` of
         ``points[i]``; the other points have none. The points are not particles: the mirror
-        points of wall particles (the fluid a mirror-ghost wall reflects), a probe's gauges."""
-        raise NotImplementedError
+        points of wall particles (the fluid a mirror-ghost wall reflects), a probe's gauges.
+        By default the cell list's answer (``sphfw.neighbours.point_neighbours``)."""
+        return point_neighbours(points, queried, x, radius, lower, period, active)
 
     def spatial_order(self, x: np.ndarray, radius: float, lower: np.ndarray, period: np.ndarray) -> np.ndarray:
         """A permutation of the particles that puts neighbours near in memory; the run stores its
-        arrays in that order every few steps (``SORT_EVERY``), for the cache locality of the pair loops."""
-        raise NotImplementedError
+        arrays in that order every few steps (``SORT_EVERY``), for the cache locality of the pair
+        loops. By default the order of cells a search radius across (``sphfw.neighbours.cell_order``)."""
+        return cell_order(x, radius, lower, period)
 
 
 class InitialConditionPlugin(Plugin):

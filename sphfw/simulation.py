@@ -83,7 +83,6 @@ def threaded(cfg: ResolvedConfig) -> bool:
     return numba.get_num_threads() > 1
 
 
-
 def prepare(cfg: ResolvedConfig) -> tuple[State, Evaluator, BuiltScene]:
     """Particles (the scene validation built), compiled passes and context of a config, ready to step."""
     built = cfg.take_scene()

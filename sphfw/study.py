@@ -39,9 +39,10 @@ import numpy as np
 import yaml
 from pydantic import Field, ValidationError
 
-from .config import Strict, format_validation_error, read_yaml
+from .config import Strict, read_yaml
 from .errors import ConfigError
 from .io import atomic_path, netcdf_bytes, write_bytes
+from .validation_messages import format_validation_error
 
 COST = ("wall_seconds", "compile_seconds", "step_seconds", "steps", "particles", "particle_steps_per_second", "end_time",
         "threads", "peak_memory_mb")

@@ -362,3 +362,48 @@ def test_fluid_falling_on_a_sphere_flows_round_it_without_entering_it() -> None:
             assert sim.diagnostics(0.0)["leaked_particles"] == 0, sim.state.time
     assert closest > 0.0 and closest < dx, closest
     assert x[:, 2].min() < radius, x[:, 2].min()
+
+
+EARLIER_SPELLING = {
+    "fluid": [{"box": None, "shape": "box", "sphere": {"centre": [0.5, 0.5, 0.5], "radius": 0.2}, "cylinder": None,
+               "surface": None, "points": None, "polygon": None, "dx": None, "density": None}],
+    "walls": [{"inner": {"lower": [0.0, 0.0, 0.0], "upper": [1.0, 1.0, 1.0]}, "polyline": None, "side": None,
+               "plane": None, "obstacle": None, "sphere": None, "cylinder": None, "surface": None, "polygon": None,
+               "points": None, "layers": 3, "open": ["top"], "velocity": None, "motion": None}],
+}
+"""A scene as the resolved config of a run folder written before each shape had a model of its own
+(every shape key, null but one; a fluid block's shape: box whatever its shape), from 8f2575b."""
+
+
+def test_a_run_folders_config_of_the_earlier_spelling_builds_the_same_particles() -> None:
+    earlier = scene(EARLIER_SPELLING["fluid"], EARLIER_SPELLING["walls"])
+    now = scene([{"sphere": {"centre": [0.5, 0.5, 0.5], "radius": 0.2}}],
+                [{"inner": {"lower": [0.0, 0.0, 0.0], "upper": [1.0, 1.0, 1.0]}, "open": ["top"]}])
+    a, b = particles(earlier), particles(now)
+    assert len(a["x"]) == len(b["x"]) > 0 and np.array_equal(a["x"], b["x"])
+
+
+@pytest.mark.parametrize(("walls", "message"), [
+    ([{"innr": {"lower": [0, 0, 0], "upper": [1, 1, 1]}}], r"scene.walls.0: a wall entry gives exactly one of .*; "
+                                                           r"unknown key 'innr': did you mean 'inner'\?"),
+    ([{"inner": {"lower": [0, 0, 0], "upper": [1, 1, 1]}, "sphere": {"centre": [0.5, 0.5, 0.5], "radius": 0.1}}],
+     r"scene.walls.0: a wall entry gives exactly one of .*; it gives inner, sphere$"),
+    ([{"layers": 3}], r"scene.walls.0: a wall entry gives exactly one of .*; it gives layers$"),
+], ids=["misspelt", "two_shapes", "no_shape"])
+def test_a_wall_without_one_shape_key_says_which_keys_it_gives(walls: list[dict[str, Any]], message: str) -> None:
+    with pytest.raises(ConfigError, match=message):
+        resolve(scene([{"box": {"lower": [0.2, 0.2, 0.2], "upper": [0.4, 0.4, 0.4]}}], walls))
+
+
+def test_an_initial_condition_without_a_hydrostatic_start_is_said_and_starts_at_rho0(
+        caplog: pytest.LogCaptureFixture) -> None:
+    from sphfw.sdk import InitialConditionPlugin, NoParameters
+
+    data = scene([{"box": {"lower": [0.2, 0.2, 0.2], "upper": [0.4, 0.4, 0.6]}}])
+    cfg = resolve(data, source="test")
+    standard = build_scene(cfg.scene_spec()).fields
+    cfg.plugins["initial_condition"] = InitialConditionPlugin(NoParameters())
+    with caplog.at_level("WARNING", logger="sphfw"):
+        bare = build_scene(cfg.scene_spec()).fields
+    assert "gives no hydrostatic start" in caplog.text
+    assert np.all(bare["rho"] == 1000.0) and standard["rho"].max() > 1000.0  # the standard start is hydrostatic

@@ -204,3 +204,46 @@ def test_particles_far_apart_get_coarser_cells_not_a_huge_grid() -> None:
     assert build_cells(x, 0.1, reach=3).reach < 3
     nl = build_neighbour_list(cell_list_neighbours, x, 0.1, 0.0)
     assert as_set(list_pairs(nl, x, 0.1)) == as_set(all_pairs(x, 0.1))
+
+
+class CountingSearch(get_registry().get("neighbour_search", "cell_list").cls):  # type: ignore[misc, name-defined]
+    """The cell list, counting each query the core makes of it."""
+
+    def __init__(self, params: object) -> None:
+        super().__init__(params)
+        self.calls = {"find": 0, "near_points": 0, "spatial_order": 0}
+
+    def find(self, *args: object) -> tuple[np.ndarray, np.ndarray]:
+        self.calls["find"] += 1
+        return super().find(*args)
+
+    def near_points(self, *args: object) -> tuple[np.ndarray, np.ndarray]:
+        self.calls["near_points"] += 1
+        return super().near_points(*args)
+
+    def spatial_order(self, *args: object) -> np.ndarray:
+        self.calls["spatial_order"] += 1
+        return super().spatial_order(*args)
+
+
+def test_the_run_asks_the_neighbour_search_plugin_for_every_spatial_query() -> None:
+    """Pairs, the fluid near a mirror-ghost wall's mirror points, a probe's points and the memory
+    order of the re-sort all come from the chosen plugin (issue 36: a search of another kind can
+    replace the whole of it)."""
+    from conftest import small_tank
+
+    from sphfw.config import resolve
+    from sphfw.probes import Probes
+    from sphfw.simulation import Simulation
+
+    data = small_tank(boundary="mirror_ghost")
+    data["output"]["probes"] = {"bottom": {"point": [0.3, 0.1]}}
+    cfg = resolve(data)
+    search = CountingSearch(cfg.plugins["neighbour_search"].params)
+    cfg.plugins["neighbour_search"] = search
+    sim = Simulation.from_config(cfg)
+    for _ in range(3):
+        sim.advance()
+    Probes.of(cfg.output, sim.boundary, sim.state.fields, cfg.source).sample(sim)
+    assert search.calls["find"] >= 1 and search.calls["spatial_order"] >= 1
+    assert search.calls["near_points"] >= 2  # the mirror points' fluid, then the probe

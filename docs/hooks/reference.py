@@ -267,30 +267,41 @@ def nested_models(annotation: Any) -> dict[str, type[BaseModel]]:
     return {}
 
 
-def core_sections(model: type[BaseModel], path: str = "") -> list[tuple[str, type[BaseModel], dict[type[BaseModel], str]]]:
-    """(key path, model, its nested models' section anchors) of ``model`` and every model nested
-    in it, depth first; a list of models gets ``[k]`` (``scene.fluid[k]``), a mapping ``.<name>``,
-    and each model of a keyed union the key that chooses it (``scene.walls[k] with inner``)."""
-    children: list[tuple[str, type[BaseModel]]] = []
+def core_sections(model: type[BaseModel], path: str = "",
+                  heading: str = "") -> list[tuple[str, type[BaseModel], dict[type[BaseModel], str]]]:
+    """(heading, model, its nested models' section anchors) of ``model`` and every model nested
+    in it, depth first. A heading is the key path, a list of models getting ``[k]``
+    (``scene.fluid[k]``) and a mapping ``.<name>``; a model of a keyed union adds the key that
+    chooses it to its own heading (``scene.walls[k] with inner``), not to its children's paths
+    (``scene.walls[k].inner``)."""
+    children: list[tuple[str, str, type[BaseModel]]] = []
     for name, field in model.model_fields.items():
         for key, nested in nested_models(field.annotation).items():
             if nested is model:
                 continue
             entry = {list: "[k]", dict: ".<name>"}.get(typing.get_origin(field.annotation), "")
-            children.append(((f"{path}.{name}" if path else name) + entry + (f" with {key}" if key else ""), nested))
-    found = [(path, model, {nested: github_slug(key) for key, nested in children})]
-    for key, nested in children:
-        found += core_sections(nested, key)
+            child = (f"{path}.{name}" if path else name) + entry
+            children.append((child, child + (f" with {key}" if key else ""), nested))
+    found = [(heading or path, model, {nested: github_slug(title) for _, title, nested in children})]
+    for child, title, nested in children:
+        found += core_sections(nested, child, title)
     return found
 
 
 def model_doc(model: type[BaseModel]) -> str:
-    doc = model.__dict__.get("__doc__")
-    return cell(inspect.cleandoc(doc)) if doc else ""
+    """The model's docstring, or its nearest base's (the shapes of a keyed union share their base's)."""
+    for cls in model.__mro__:
+        if cls is BaseModel:
+            break
+        doc = cls.__dict__.get("__doc__")
+        if doc:
+            return cell(inspect.cleandoc(doc))
+    return ""
 
 
 CORE_INTRO = """\
-The core sections of a config file, from the pydantic models of `sphfw.config`. In a key path, `[k]`
+The core sections of a config file, from the pydantic models of the core (`sphfw.config`,
+`sphfw.scene`, `sphfw.settings`). In a key path, `[k]`
 stands for each entry of a list (`scene.fluid[k]`: every fluid block) and `<name>` for each entry of a
 mapping. `physics` holds one plugin per family: see the [plugin families](index.md). `sphfw schema`
 prints the same models as JSON Schema.

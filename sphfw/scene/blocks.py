@@ -46,6 +46,7 @@ class Block(Keyed):
     material: str | None = Field(None, json_schema_extra={"unit": "-"},
                                  description="name of a scene.materials entry; default the scene's own fluid "
                                              "(scene.rho0, physics.eos)")
+    retired: ClassVar[dict[str, Any]] = {"shape": "box"}
 
     def check(self, where: str, dim: int, base: Path, materials: dict[str, Any]) -> None:
         """The block against the scene: its shape, material and velocity (``where`` ends at the block)."""

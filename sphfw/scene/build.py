@@ -177,6 +177,10 @@ def build_particles(spec: SceneSpec, ctx: SceneContext) -> dict[str, np.ndarray]
             start = initial.start_density(fields["x"], material, ctx, eos)
             if start is not None:
                 fields["rho"][:] = start
+            else:
+                log.warning("%s: physics.initial_condition: %s gives no hydrostatic start; the scene starts at "
+                            "each material's rho0 under gravity (scene.hydrostatic_start: false says so)",
+                            spec.source, plugin_name(spec.plugins, "initial_condition"))
         _set_block_states(spec, ctx, fields, [len(points) for points in blocks])
     fields[WALL_ENTRY] = np.concatenate([np.full(len(fluid), -1), *(np.full(len(t), k) for k, t in enumerate(tanks))])
     _set_wall_velocities(spec, fields)

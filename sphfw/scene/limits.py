@@ -24,7 +24,6 @@ def expected_particles(scene: Scene, regions: list[geometry.Region], walls: list
 
 
 PARTICLE_LIMIT_VARIABLE = "SPHFW_MAX_PARTICLES"
-PARTICLE_LIMIT_VARIABLE = "SPHFW_MAX_PARTICLES"
 """The environment variable (set by ``sphfw run --max-particles``) that bounds scene.max_particles:
 a config may lower the guard, never raise it above what its runner allows."""
 DEFAULT_PARTICLE_LIMIT = 10_000_000

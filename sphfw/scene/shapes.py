@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
-from typing import ClassVar, Literal
+from typing import Any, ClassVar, Literal
 
 import numpy as np
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from ..errors import ConfigError
 from ..models import StrictModel
@@ -113,7 +113,7 @@ def check_polygon(vertices: list[list[float]], where: str, dim: int) -> None:
         raise ConfigError(f"{where}: the vertices enclose no area")
 
 
-def found_file(name: str, where: str, base: Path) -> str:
+def found_file(name: str, base: Path) -> str:
     """The absolute path of a file a config names relative to its folder ``base``: the resolved
     config (the run folder's config.yaml) then names the same file wherever it is read from."""
     return os.path.abspath(base / name)
@@ -145,6 +145,19 @@ class Keyed(Strict):
 
     key: ClassVar[str]
     summary: ClassVar[str]
+    retired: ClassVar[dict[str, Any]] = {}
+    """Keys this shape does not have that a resolved config of an earlier version wrote for it,
+    with the value it wrote (every other shape's key as null besides)."""
+
+    @model_validator(mode="before")
+    @classmethod
+    def _earlier_spelling(cls, value: Any) -> Any:
+        """Read a resolved config (a run folder's config.yaml) written before each shape had a
+        model of its own: drop the nulls and defaults it gave keys this shape does not have."""
+        if not isinstance(value, dict):
+            return value
+        return {key: item for key, item in value.items()
+                if key in cls.model_fields or not (item is None or cls.retired.get(key, object()) == item)}
 
     def check_shape(self, where: str, dim: int, base: Path) -> None:
         raise NotImplementedError
@@ -185,7 +198,7 @@ class SurfaceKeyed(Keyed):
 
     def check_shape(self, where: str, dim: int, base: Path) -> None:
         if dim == 3:
-            self.surface = found_file(self.surface, where, base)
+            self.surface = found_file(self.surface, base)
         check_surface(self.surface, where, dim)
 
     def solid(self) -> solids.SolidBody:
@@ -210,7 +223,7 @@ class PointsKeyed(Keyed):
     points: str
 
     def check_shape(self, where: str, dim: int, base: Path) -> None:
-        self.points = found_file(self.points, where, base)
+        self.points = found_file(self.points, base)
         check_points(self.points, where, dim)
 
     def point_set(self, spacing: float = 0.0) -> geometry.PointSet:

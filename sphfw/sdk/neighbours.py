@@ -1,13 +1,7 @@
-"""The neighbour-search primitives a neighbour-search plugin wraps (``sphfw.neighbours``): the
-cell-list search of pairs and of the particles near given points, the direct all-pairs
-reference, each returning CSR neighbour lists, and the cell order of the particles."""
+"""The neighbour-search primitives a neighbour-search plugin wraps: a cell-list search and the
+direct all-pairs reference (``sphfw.neighbours``), each returning CSR neighbour lists."""
 from __future__ import annotations
 
-from ..neighbours import (
-    cell_list_neighbours,
-    cell_order,
-    direct_neighbours,
-    point_neighbours,
-)
+from ..neighbours import cell_list_neighbours, direct_neighbours
 
-__all__ = ["cell_list_neighbours", "cell_order", "direct_neighbours", "point_neighbours"]
+__all__ = ["cell_list_neighbours", "direct_neighbours"]

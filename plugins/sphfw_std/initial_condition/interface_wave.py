@@ -24,7 +24,7 @@ import numpy as np
 from pydantic import Field
 
 from sphfw.sdk import EOSPlugin, Parameters, SceneContext
-from sphfw_std.initial_condition._hydrostatic_start import HydrostaticStart
+from sphfw_std.theory.hydrostatics import HydrostaticStart
 
 
 class InterfaceWaveParameters(Parameters):

@@ -3,7 +3,7 @@
 surface over each particle)."""
 from __future__ import annotations
 
-from sphfw_std.initial_condition._hydrostatic_start import HydrostaticStart
+from sphfw_std.theory.hydrostatics import HydrostaticStart
 
 
 class Rest(HydrostaticStart):

@@ -11,7 +11,7 @@ import numpy as np
 from pydantic import Field
 
 from sphfw.sdk import EOSPlugin, Parameters, SceneContext
-from sphfw_std.initial_condition._hydrostatic_start import HydrostaticStart
+from sphfw_std.theory.hydrostatics import HydrostaticStart
 
 
 class SoundWaveParameters(Parameters):

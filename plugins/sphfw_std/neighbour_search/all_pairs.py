@@ -3,7 +3,7 @@
 The reference the cell list is checked against, and a fallback free of any binning
 assumption; refused above ``max_particles`` because its cost grows with the square of N. It
 answers the pairs only: the queries near points (mirror points, probes) and the memory order of
-the particles are the cell list's (sphfw.sdk.neighbours), which any search may share.
+the particles are the plugin base class's (the cell list's).
 """
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import numpy as np
 from pydantic import Field
 
 from sphfw.sdk import ConfigError, NeighbourSearchPlugin, Parameters, SceneContext
-from sphfw.sdk.neighbours import cell_order, direct_neighbours, point_neighbours
+from sphfw.sdk.neighbours import direct_neighbours
 
 
 class AllPairsParameters(Parameters):
@@ -34,10 +34,3 @@ class AllPairs(NeighbourSearchPlugin):
     def find(self, x: np.ndarray, radius: float, lower: np.ndarray, period: np.ndarray,
              active: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return direct_neighbours(x, radius, lower, period, active)
-
-    def near_points(self, points: np.ndarray, queried: np.ndarray, x: np.ndarray, radius: float,
-                    lower: np.ndarray, period: np.ndarray, active: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        return point_neighbours(points, queried, x, radius, lower, period, active)
-
-    def spatial_order(self, x: np.ndarray, radius: float, lower: np.ndarray, period: np.ndarray) -> np.ndarray:
-        return cell_order(x, radius, lower, period)

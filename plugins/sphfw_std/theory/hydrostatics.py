@@ -1,10 +1,11 @@
 """The hydrostatic state of a scene at rest under gravity: the density the standard initial
-conditions start from where ``scene.hydrostatic_start`` asks for it (their ``start_density``)."""
+conditions start from where ``scene.hydrostatic_start`` asks for it (their ``start_density``,
+from ``HydrostaticStart``, which a third-party initial condition may subclass as well)."""
 from __future__ import annotations
 
 import numpy as np
 
-from sphfw.sdk import EOSPlugin, SceneContext
+from sphfw.sdk import EOSPlugin, InitialConditionPlugin, SceneContext
 
 
 def fluid_surface(bounds: list[tuple[np.ndarray, np.ndarray]], up: np.ndarray, x: np.ndarray, reach: float) -> np.ndarray:
@@ -63,3 +64,11 @@ def layer_above(lower: np.ndarray, upper: np.ndarray, up: np.ndarray, x: np.ndar
     bottom, top = sorted((lower[vertical] * sign, upper[vertical] * sign))
     above = np.clip(top - np.maximum(x[:, vertical] * sign, bottom), 0.0, None)
     return np.where(under, above, 0.0)
+
+
+class HydrostaticStart(InitialConditionPlugin):
+    """An initial condition that starts every particle from ``hydrostatic_density``; its
+    ``apply`` then sets the condition's own velocity (and pressure) on top."""
+
+    def start_density(self, x: np.ndarray, material: np.ndarray, ctx: SceneContext, eos: EOSPlugin) -> np.ndarray:
+        return hydrostatic_density(ctx, eos, x, material)
