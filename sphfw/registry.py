@@ -271,3 +271,10 @@ def _read_registrations() -> dict[str, dict[str, list[Registration]]]:
 def get_registry() -> Registry:
     """The registry of every installed plugin, one per process (plugins imported as looked up)."""
     return Registry()
+
+
+def registered_name(family: str, cls: type) -> str:
+    """The name ``cls`` is chosen by in a config's ``physics.<family>`` (its class name if no
+    entry point registers it), for messages that name a plugin."""
+    info = get_registry().info_of(family, cls)
+    return info.name if info is not None else cls.__name__

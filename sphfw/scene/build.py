@@ -33,7 +33,7 @@ from ..plugin import (
     SceneContext,
     WallMotionPlugin,
 )
-from ..registry import FAMILIES, get_registry
+from ..registry import FAMILIES, registered_name
 from . import geometry
 from .limits import check_size, expected_particles
 from .models import Scene
@@ -93,12 +93,6 @@ def build_scene(spec: SceneSpec) -> BuiltScene:
     return BuiltScene(ctx, fields, spec.walls)
 
 
-def plugin_name(plugins: Mapping[str, Plugin], family: str) -> str:
-    """The name a config chooses the plugin of ``family`` by."""
-    info = get_registry().info_of(family, type(plugins[family]))
-    return info.name if info is not None else type(plugins[family]).__name__
-
-
 def scene_context(spec: SceneSpec) -> SceneContext:
     """Scene numbers plugins derive their run-time parameters from (h, g, H, c0)."""
     scene = spec.scene
@@ -108,7 +102,8 @@ def scene_context(spec: SceneSpec) -> SceneContext:
     gravity = tuple(float(g) for g in (scene.gravity or [0.0] * dim))
     g_norm = float(np.linalg.norm(gravity))
     axis = int(np.argmax(np.abs(gravity))) if g_norm > 0 else dim - 1
-    height = max(upper[axis] - lower[axis] for lower, upper in (r.bounds() for r in spec.regions))
+    bounds = [r.bounds() for r in spec.regions]
+    height = max(upper[axis] - lower[axis] for lower, upper in bounds)
     h = kernel.h_factor * scene.dx
     materials = block_materials(scene)
     densities = (scene.rho0, *(m.rho0 for m in scene.materials.values()))
@@ -116,8 +111,7 @@ def scene_context(spec: SceneSpec) -> SceneContext:
                        period=periodic_lengths(spec), material_densities=densities,
                        block_states=tuple((b.density or densities[k], b.pressure) for b, k in zip(scene.fluid, materials)),
                        block_materials=materials,
-                       block_bounds=tuple((tuple(map(float, lower)), tuple(map(float, upper)))
-                                          for lower, upper in (r.bounds() for r in spec.regions)),
+                       block_bounds=tuple((tuple(map(float, lower)), tuple(map(float, upper))) for lower, upper in bounds),
                        kernel_support=float(kernel.support),
                        kernel_at_dx=kernel.normalisation(dim) / h**dim * kernel.shape(scene.dx / h, dim))
     eos, integrator = spec.plugins["eos"], spec.plugins["integrator"]
@@ -180,7 +174,7 @@ def build_particles(spec: SceneSpec, ctx: SceneContext) -> dict[str, np.ndarray]
             else:
                 log.warning("%s: physics.initial_condition: %s gives no hydrostatic start; the scene starts at "
                             "each material's rho0 under gravity (scene.hydrostatic_start: false says so)",
-                            spec.source, plugin_name(spec.plugins, "initial_condition"))
+                            spec.source, registered_name("initial_condition", type(initial)))
         _set_block_states(spec, ctx, fields, [len(points) for points in blocks])
     fields[WALL_ENTRY] = np.concatenate([np.full(len(fluid), -1), *(np.full(len(t), k) for k, t in enumerate(tanks))])
     _set_wall_velocities(spec, fields)
@@ -232,7 +226,7 @@ def wall_mirror(spec: SceneSpec, k: int, points: np.ndarray) -> tuple[np.ndarray
         return spec.walls[k].mirror(points)
     except ValueError as exc:  # a wall of imported points
         raise ConfigError(f"{spec.source}: scene.walls.{k}.{tank.key}: {exc}, which the boundary plugin "
-                          f"{plugin_name(spec.plugins, 'boundary')} needs (dynamic_particles does not)") from None
+                          f"{registered_name('boundary', type(spec.plugins['boundary']))} needs (dynamic_particles does not)") from None
 
 
 def _set_block_states(spec: SceneSpec, ctx: SceneContext, fields: dict[str, np.ndarray], sizes: list[int]) -> None:

@@ -53,7 +53,7 @@ from ..plugin import (
     WallLayout,
     WallMotionPlugin,
 )
-from ..registry import get_registry
+from ..registry import get_registry, registered_name
 from ..vector import (
     combined,
     dot,
@@ -77,13 +77,6 @@ __all__ = [
     "combined", "dot", "outer", "padded_row", "pair_matrix_product", "plugin_class", "registered_name", "row",
     "scaled", "solve_small",
 ]
-
-
-def registered_name(family: str, cls: type) -> str:
-    """The name ``cls`` is chosen by in a config's ``physics.<family>`` (its class name if no
-    entry point registers it), for messages that name another plugin."""
-    info = get_registry().info_of(family, cls)
-    return info.name if info is not None else cls.__name__
 
 
 def plugin_class(family: str, name: str) -> type[Plugin]:
