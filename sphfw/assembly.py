@@ -2,25 +2,22 @@
 
 For a choice of plugins and a dimension, this module writes the source of a small Python
 module (a real file in the cache folder, named by a hash of everything it depends on) that
-imports each plugin's ``@njit`` terms and calls them from an ordered list of passes
-(:func:`plan_passes`):
+imports each plugin's ``@njit`` terms and calls them from the ordered list of passes
+``sphfw.planner`` plans from the terms' data flow:
 
 * ``pass_<k>_sum``: neighbour loops for fields defined by kernel sums (summation density, a
   Shepard sum, a renormalisation matrix);
 * ``pass_<k>_particle``: per-particle terms (the equation of state, a matrix inversion);
 * ``force_pass``: one neighbour loop doing every pair term of the right-hand side at once
   (density rate, pressure gradient, viscosity, wall forces, time-step reductions);
-* ``<family>_pass_<k>_...``: the passes of a plugin's periodic terms (a density filter).
+* ``<slot>_pass_<k>_...``: the passes of a plugin's periodic terms (a density filter).
 
 The passes are ``@njit(parallel=True, cache=True)`` (``parallel=False`` for a serial build,
 :func:`pass_options`), so a later process with the same plugin choice loads machine code from
 numba's cache and compiles nothing. Numbers a user may vary
 (c0, alpha, h, ...) reach the passes as run-time tuples, so changing them never recompiles.
-The generated file is meant to be read: ``sphfw run`` logs its path.
-
-One module because the term binding, the pass planner and the source writer share the
-bound-term records and the pass plans, and the open-scheme issue (37) replaces the planner by
-one driven by data flow: split along that issue's seams, not before it.
+The generated file is meant to be read: ``sphfw run`` logs its path, and its docstring lists
+the plan, each term with the plugin module it comes from and the fields it reads and changes.
 """
 from __future__ import annotations
 
@@ -31,7 +28,7 @@ import itertools
 import os
 import sys
 import textwrap
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
 from typing import Any
@@ -41,6 +38,14 @@ import numpy as np
 
 from .io import write_text
 from .particles import BOUNDARY, FLUID, OUTSIDE
+from .planner import (
+    BoundTerm,
+    PassPlan,
+    bind_terms,
+    plan,
+    slot_name,
+    slots_in_rank_order,
+)
 from .plugin import (
     CORE_FIELDS,
     DIRECTIONS,
@@ -52,13 +57,11 @@ from .plugin import (
     VECTOR_FIELDS,
     VECTOR_RATES,
     BoundaryPlugin,
-    EOSPlugin,
     KernelPlugin,
     Plugin,
     SmoothingLengthPlugin,
-    Term,
 )
-from .registry import FAMILIES
+from .roles import role
 
 SCRATCH_PREFIX = "new_"
 NEIGHBOUR_ARGS = ("nbr_start", "nbr_index", "period")
@@ -87,62 +90,17 @@ def cache_root() -> Path:
 
 
 @dataclass
-class _BoundTerm:
-    family: str
-    alias: str
-    term: Term
-    material: int | None = None
-    """For a slot filled per material (the EOS, the energy equation), the material whose member
-    this term is: it runs with ``params_<family>_k``, its member's tuple (``unpacking``)."""
-
-    gate: tuple[int, ...] = ()
-    """The materials whose particles i the term runs for (behind ``if material[i] == k or ...``);
-    empty: every particle's."""
-
-    clock: tuple[int, ...] = ()
-    """Where the step size and the time this member takes sit in the family's tuple (after the
-    members' tuples), to be appended to its own."""
-
-    @property
-    def params(self) -> str:
-        return f"params_{self.family}" + (f"_{self.material}" if self.material is not None else "")
-
-    @property
-    def unpacking(self) -> str:
-        """The line, before the particle loop, that takes this member's tuple out of the family's
-        (numba's parallel loops take flat tuples of floats only)."""
-        if self.material is None:
-            return ""
-        clock = "".join(f" + (params_{self.family}[{k}],)" for k in self.clock)
-        return f"{self.params} = params_{self.family}[{self.material}]{clock}"
-
-
-@dataclass
-class PassPlan:
-    """One compiled pass: a neighbour loop (``sum``, ``force``) or a loop over particles."""
-
-    name: str
-    """Name of the generated function."""
-    kind: str
-    terms: list[_BoundTerm]
-    targets: list[str] = field(default_factory=list)
-    """Fields a sum pass writes (through scratch arrays, after the pass) or rates a force pass fills."""
-    neighbours: str = "particles"
-    """The neighbour list a sum pass walks: ``"particles"`` (the Verlet list) or ``"mirrors"`` (the
-    fluid near each wall particle's mirror point, for ``mirror_fluid`` terms)."""
-
-
-@dataclass
 class SchemeSource:
     """The generated source and what the Python side needs to call it."""
 
     source: str
     key: str
-    families_with_terms: list[str]
+    slots_with_terms: list[str]
+    """The slots (``sphfw.planner.BoundTerm.slot``) whose run-time tuples the passes take, in order."""
     passes: list[PassPlan]
     """The passes of one right-hand-side evaluation, in order; the last is the force pass."""
     periodic: dict[str, list[PassPlan]]
-    """Family -> the passes its periodic terms form, run every ``interval_steps()`` steps."""
+    """Slot -> the passes its periodic terms form, run every ``interval_steps()`` steps."""
     rates: dict[str, str]
     """Evolved field (besides x and v) -> the force-pass target holding its rate."""
     fields: dict[str, tuple[int, ...]]
@@ -162,126 +120,26 @@ class SchemeSource:
         return sorted({t for p in plans if p.kind == "sum" for t in p.targets})
 
 
-def _bind_terms(plugins: dict[str, Plugin]) -> list[_BoundTerm]:
-    """The chosen plugins' terms in family order, each followed, where it sets the pressure of
-    wall particles, by the EOS term that gives them the matching density and sound speed, and
-    where it sets their density, by the EOS's own terms for the walls."""
-    bound: list[_BoundTerm] = []
-    for family in FAMILIES:
-        plugin = plugins.get(family)
-        if plugin is None:
-            continue
-        for k, term, material in _family_terms(plugin):
-            prefix = family if material is None else f"{family}_m{material}"
-            bt = _BoundTerm(family, f"{prefix}_{k}_{term.python_function.__name__}", term, material,
-                            gate=() if material is None else (material,), clock=_member_clock(plugin, material))
-            wall_term = term.stage == "particle" and term.particles == "wall" and family != "eos"
-            if wall_term and "rho" in term.writes and set(term.reads) <= {"rho"}:
-                # a wall density set from the density alone (a floor): before the EOS, which then
-                # serves the walls in the same loop (a second EOS run for the walls, behind a
-                # branch, made the dam break's particle pass twice as slow)
-                bound.insert(_first_eos_particle_term(bound), bt)
-                continue
-            bound.append(bt)
-            if not wall_term:
-                continue
-            if "p" in term.writes:
-                bound.append(_wall_state(plugins, family))
-            elif "rho" in term.writes:
-                bound += _wall_pressure(plugins)
-    gates = _rate_gates(plugins)
-    return [replace(bt, gate=gates.get(bt.term.target, ())) if not bt.gate else bt for bt in bound]
-
-
-def _family_terms(plugin: Plugin) -> list[tuple[int, Term, int | None]]:
-    """(index, term, material) of a plugin's terms: a slot filled per material gives each
-    member's terms with its material index, any other plugin its own with None."""
-    members = plugin.members
-    if len(members) == 1:
-        return [(k, term, None) for k, term in enumerate(plugin.terms())]
-    return [(k, term, m) for m, member in enumerate(members) for k, term in enumerate(member.terms())]
-
-
-def _rate_gates(plugins: dict[str, Plugin]) -> dict[str, tuple[int, ...]]:
-    """Rate target -> the materials that evolve its field, where a slot filled per material
-    evolves it in some materials only (the energy equation): every term on that rate, whichever
-    plugin brings it (viscous heating, heat conduction), runs for those materials' particles only."""
-    gates = {}
-    for plugin in plugins.values():
-        members = plugin.members
-        rates = {term.rate_of: term.target for member in members for term in member.terms() if term.rate_of}
-        for evolved, target in rates.items():
-            evolving = tuple(m for m, member in enumerate(members) if any(t.rate_of == evolved for t in member.terms()))
-            if len(evolving) < len(members):
-                gates[target] = evolving
-    return gates
-
-
-def _member_clock(plugin: Plugin, material: int | None) -> tuple[int, ...]:
-    """Indices of the step size and time (those member ``material`` takes) in the tuple of a
-    family of several members: the Evaluator appends them after the members' own tuples."""
-    if material is None:
-        return ()
-    members = plugin.members
-    member = members[material]
-    stepped = any(m.uses_time_step for m in members)
-    return ((len(members),) if member.uses_time_step else ()) + \
-        ((len(members) + int(stepped),) if member.uses_time else ())
-
-
-def _walls_material(plugins: dict[str, Plugin]) -> int | None:
-    """The material index the walls' EOS terms run with: 0 with several materials, else None."""
-    eos = plugins["eos"]
-    assert isinstance(eos, EOSPlugin)
-    return 0 if len(eos.members) > 1 else None
-
-
-def _first_eos_particle_term(bound: list[_BoundTerm]) -> int:
-    """Where the EOS's first particle term sits among the terms bound so far (the end if none)."""
-    return next((k for k, bt in enumerate(bound) if bt.family == "eos" and bt.term.stage == "particle"), len(bound))
-
-
-def _wall_pressure(plugins: dict[str, Plugin]) -> list[_BoundTerm]:
-    """The EOS's particle terms (p and c from rho), run again for wall particles only."""
-    terms = [t for t in plugins["eos"].terms() if t.stage == "particle" and t.schedule == "evaluation"]
-    material = _walls_material(plugins)
-    clock = _member_clock(plugins["eos"], material)
-    return [_BoundTerm("eos", f"eos_wall_{t.python_function.__name__}", replace(t, particles="wall"), material, clock=clock)
-            for t in terms]
-
-
-def _wall_state(plugins: dict[str, Plugin], family: str) -> _BoundTerm:
-    eos = plugins["eos"]
-    assert isinstance(eos, EOSPlugin)
-    term = eos.wall_state_term()
-    if term is None:
-        raise ValueError(f"the {family} plugin sets wall pressures, and the EOS {type(eos).__name__} "
-                         "cannot give a density from a pressure")
-    term = replace(term, particles="wall")
-    material = _walls_material(plugins)
-    return _BoundTerm("eos", f"eos_{term.python_function.__name__}", term, material, clock=_member_clock(eos, material))
-
-
 def _auxiliary_fields(plugins: dict[str, Plugin], dim: int) -> dict[str, tuple[int, ...]]:
     """The auxiliary fields the chosen plugins declare; a name declared twice must agree."""
     shapes: dict[str, tuple[int, ...]] = {}
-    for family in FAMILIES:
-        plugin = plugins.get(family)
-        for spec in plugin.auxiliary_fields() if plugin is not None else []:
+    for slot in slots_in_rank_order(plugins):
+        plugin = plugins[slot]
+        for spec in plugin.auxiliary_fields():
             shape = spec.components(dim)
             if spec.name in PARTICLE_FIELDS or shapes.get(spec.name, shape) != shape:
-                raise ValueError(f"{family} plugin {type(plugin).__name__}: field {spec.name!r} clashes with another field")
+                raise ValueError(f"{slot} plugin {type(plugin).__name__}: field {spec.name!r} clashes with another field")
             shapes[spec.name] = shape
     return shapes
 
 
-def _collect_terms(plugins: dict[str, Plugin], dim: int) -> tuple[list[_BoundTerm], dict[str, tuple[int, ...]]]:
+def _collect_terms(plugins: dict[str, Plugin], dim: int) -> tuple[list[BoundTerm], dict[str, tuple[int, ...]]]:
     """The terms of the chosen plugins and the particle fields the passes need, with shapes.
 
     An optional field exists when a term that does not merely require it touches it; terms that
     require a field nobody brings are left out.
     """
-    bound = _bind_terms(plugins)
+    bound = bind_terms(plugins)
     brought = set().union(*(bt.term.fields for bt in bound if not bt.term.requires))
     optional = tuple(f for f in OPTIONAL_FIELDS if f in brought)
     kept = [bt for bt in bound if set(bt.term.requires) <= set(optional)]
@@ -296,40 +154,19 @@ def _collect_terms(plugins: dict[str, Plugin], dim: int) -> tuple[list[_BoundTer
         named = bt.term.fields | ({bt.term.target} if bt.term.stage == "sum" else set())
         unknown = sorted(named - set(shapes))
         if unknown:
-            raise ValueError(f"{bt.family} term {bt.alias}: unknown particle fields {unknown}")
+            raise ValueError(f"{bt.slot} term {bt.alias}: unknown particle fields {unknown}")
         if bt.term.stage == "sum" and bt.term.reduction == "max" and shapes[bt.term.target]:
-            raise ValueError(f"{bt.family} term {bt.alias}: a max reduction needs a scalar target")
+            raise ValueError(f"{bt.slot} term {bt.alias}: a max reduction needs a scalar target")
     return kept, shapes
 
 
 def scheme_fields(plugins: dict[str, Plugin], dim: int) -> dict[str, tuple[int, ...]]:
     """The particle fields a choice of plugins needs (core, optional used, auxiliary), with the
-    shape of one particle's entry."""
-    return _collect_terms(plugins, dim)[1]
-
-
-def plan_passes(terms: list[_BoundTerm], prefix: str = "") -> list[PassPlan]:
-    """Group sum and particle terms, kept in family order, into the fewest passes their data
-    flow allows.
-
-    A term joins the pass before it when that pass is of its kind and walks the same neighbour
-    list, except a sum term reading a field the pass sums (neighbours' new values exist only once
-    the pass is over): it starts a new neighbour pass. Particle terms run in order for each particle, so a later one sees what
-    an earlier one wrote.
-    """
-    passes: list[PassPlan] = []
-    for bt in terms:
-        stage = bt.term.stage
-        neighbours = "mirrors" if bt.term.pairs == "mirror_fluid" else "particles"
-        last = passes[-1] if passes else None
-        if (last is None or last.kind != stage or last.neighbours != neighbours
-                or (stage == "sum" and set(bt.term.reads) & set(last.targets))):
-            last = PassPlan(f"{prefix}pass_{len(passes) + 1}_{stage}", stage, [], neighbours=neighbours)
-            passes.append(last)
-        last.terms.append(bt)
-        if stage == "sum" and bt.term.target not in last.targets:
-            last.targets.append(bt.term.target)
-    return passes
+    shape of one particle's entry; the terms are planned too, so that a cycle in their data flow
+    is found when a config is validated."""
+    terms, fields = _collect_terms(plugins, dim)
+    plan(terms)
+    return fields
 
 
 def _tuple(expr: str, dim: int) -> str:
@@ -429,7 +266,7 @@ def point_weights(points, nbr_start, nbr_index, x, h, m, rho, period, kernel_sig
             weights[k] = m[j] / rho[j] * kernel_sigma * {' * '.join(['inv_h'] * shape.dim)} * kernel_shape(q, DIM)'''
 
 
-def _neighbour_loop(shape: LoopShape, body: list[str], skip_self: bool, gradient: _BoundTerm | None = None,
+def _neighbour_loop(shape: LoopShape, body: list[str], skip_self: bool, gradient: BoundTerm | None = None,
                     origin: str = "x") -> list[str]:
     """Lines walking particle i's neighbour list and computing the pair quantities, the kernel
     gradient replaced by a kernel correction's where one is given; ``origin`` is the array of
@@ -451,7 +288,7 @@ def _neighbour_loop(shape: LoopShape, body: list[str], skip_self: bool, gradient
     return lines + [indent + line for line in pair]
 
 
-def _term_call(bt: _BoundTerm, shape: LoopShape) -> str:
+def _term_call(bt: BoundTerm, shape: LoopShape) -> str:
     """A pair term's call; with one h for every particle, its reads of h get the constant
     (``sphfw.uniform_field``)."""
     uniform = shape.pair_average == UNIFORM_H
@@ -468,7 +305,7 @@ def _accumulators(target: str, shape: tuple[int, ...]) -> list[str]:
     return [f"acc_{target}"] if not shape else [f"acc_{target}_{k}" for k in range(len(_entries(shape)))]
 
 
-def _pair_block(terms: list[_BoundTerm], shape: LoopShape, i_may_be_wall: bool) -> list[str]:
+def _pair_block(terms: list[BoundTerm], shape: LoopShape, i_may_be_wall: bool) -> list[str]:
     """Accumulate the pair terms of one kind of pair (interior or fluid-wall)."""
     gated: list[tuple[tuple[int, ...], list[str]]] = []  # (gate, lines) of each scalar term in order
     for bt in terms:
@@ -506,7 +343,7 @@ def _gate_flag(gate: tuple[int, ...]) -> str:
     return "i_in_material_" + "_".join(map(str, gate))
 
 
-def _gate_flags(terms: list[_BoundTerm]) -> list[str]:
+def _gate_flags(terms: list[BoundTerm]) -> list[str]:
     """Lines setting, for particle i, the flags of the gated pair terms among ``terms``."""
     gates = sorted({bt.gate for bt in terms if bt.gate})
     return [f"{_gate_flag(g)} = {_gate_condition(g)}" for g in gates]
@@ -516,7 +353,7 @@ def _gate_condition(gate: tuple[int, ...]) -> str:
     return " or ".join(f"material[i] == {m}" for m in gate)
 
 
-def _vector_lines(terms: list[_BoundTerm], target: str, shape: LoopShape) -> list[str]:
+def _vector_lines(terms: list[BoundTerm], target: str, shape: LoopShape) -> list[str]:
     """acc_<target> += a gradw + b xij + c vij with the coefficients of all (a, b, c) terms added
     first, then the terms that return their vector."""
     dim = shape.dim
@@ -538,7 +375,7 @@ def _vector_lines(terms: list[_BoundTerm], target: str, shape: LoopShape) -> lis
     return lines
 
 
-def _guarded_body(terms: list[_BoundTerm], shape: LoopShape) -> list[str]:
+def _guarded_body(terms: list[BoundTerm], shape: LoopShape) -> list[str]:
     """The pair terms, each under the guard of the pairs it applies to."""
     walls_in_sums = shape.walls_in_sums
     inner = _pair_block([bt for bt in terms if bt.term.pairs == "interior"], shape, i_may_be_wall=walls_in_sums)
@@ -557,13 +394,13 @@ def _guarded_body(terms: list[_BoundTerm], shape: LoopShape) -> list[str]:
     return lines
 
 
-def _walls_only(terms: list[_BoundTerm]) -> bool:
+def _walls_only(terms: list[BoundTerm]) -> bool:
     """Whether a pass sums over wall particles' fluid neighbours only (fluid particles skip it)."""
     return all(bt.term.pairs in ("wall_fluid", "mirror_fluid") for bt in terms)
 
 
-def _signature(name: str, outputs: list[str], families: list[str], extra: list[str], shape: LoopShape) -> str:
-    args = [*shape.fields, *NEIGHBOUR_ARGS, "kernel_sigma", *(f"params_{f}" for f in families), *extra, *outputs]
+def _signature(name: str, outputs: list[str], slots: list[str], extra: list[str], shape: LoopShape) -> str:
+    args = [*shape.fields, *NEIGHBOUR_ARGS, "kernel_sigma", *(f"params_{slot_name(f)}" for f in slots), *extra, *outputs]
     wrapped = textwrap.fill(", ".join(args), width=88, subsequent_indent="    ")
     return f"@njit({pass_options(shape.parallel)})\ndef {name}(\n    {wrapped}\n):"
 
@@ -576,7 +413,7 @@ def _skip_inert(walls_in_sums: bool, outputs: list[str], walls_only: bool = Fals
     return [f"    if {inert}:", *("        " + line for line in outputs), "        continue"]
 
 
-def _sum_pass(plan: PassPlan, shape: LoopShape, families: list[str]) -> str:
+def _sum_pass(plan: PassPlan, shape: LoopShape, slots: list[str]) -> str:
     """A neighbour loop writing kernel sums into scratch arrays ``new_<field>`` (the Python side
     copies them into the fields once every particle is done)."""
     kept, init, store = [], [], []
@@ -599,7 +436,7 @@ def _sum_pass(plan: PassPlan, shape: LoopShape, families: list[str]) -> str:
         *store,
     ]
     outputs = [SCRATCH_PREFIX + t for t in plan.targets]
-    return _signature(plan.name, outputs, families, [], shape) + "\n" + textwrap.indent("\n".join(body), "    ")
+    return _signature(plan.name, outputs, slots, [], shape) + "\n" + textwrap.indent("\n".join(body), "    ")
 
 
 def _uniform_h(shape: LoopShape) -> list[str]:
@@ -608,12 +445,12 @@ def _uniform_h(shape: LoopShape) -> list[str]:
     return ["h_uniform = h[0] if n > 0 else 1.0", f"{UNIFORM_H_FIELD} = uniform(h_uniform)"]
 
 
-def _unpacking(terms: list[_BoundTerm]) -> list[str]:
-    """The lines, before a pass's particle loop, taking its members' tuples out of their families'."""
+def _unpacking(terms: list[BoundTerm]) -> list[str]:
+    """The lines, before a pass's particle loop, taking its members' tuples out of their slots'."""
     return sorted({bt.unpacking for bt in terms} - {""})
 
 
-def _particle_pass(plan: PassPlan, shape: LoopShape, families: list[str]) -> str:
+def _particle_pass(plan: PassPlan, shape: LoopShape, slots: list[str]) -> str:
     body = ["n = x.shape[0]", *_unpacking(plan.terms), "for i in prange(n):"]
     for bt in plan.terms:
         outs = [f"{bt.alias}_{w}" for w in bt.term.writes]
@@ -630,10 +467,10 @@ def _particle_pass(plan: PassPlan, shape: LoopShape, families: list[str]) -> str
         if bt.term.particles == "wall":
             lines = ["if kind[i] == BOUNDARY:"] + ["    " + line for line in lines]
         body += ["    " + line for line in lines]
-    return _signature(plan.name, [], families, [], shape) + "\n" + textwrap.indent("\n".join(body), "    ")
+    return _signature(plan.name, [], slots, [], shape) + "\n" + textwrap.indent("\n".join(body), "    ")
 
 
-def _force_pass(plan: PassPlan, shape: LoopShape, families: list[str]) -> str:
+def _force_pass(plan: PassPlan, shape: LoopShape, slots: list[str]) -> str:
     dim = shape.dim
     scalars = [t for t in plan.targets if t not in VECTOR_RATES]
     vectors = ["dv", *(t for t in plan.targets if t in VECTOR_RATES)]
@@ -646,8 +483,11 @@ def _force_pass(plan: PassPlan, shape: LoopShape, families: list[str]) -> str:
     body = _guarded_body(pair_terms, shape) + ["acc_nn += 1", "acc_rmin = min(acc_rmin, r)"]
     zero_rates = [*(f"{t}[i, {d}] = 0.0" for t in vectors for d in range(dim)), *(f"{t}[i] = 0.0" for t in scalars),
                   "nn[i] = 0", "rmin[i] = np.inf"]
-    moved = [f"        dv[i, {d}] = acc_dv{d} + gravity[{d}]" for d in range(dim)]
+    body_terms = [bt for bt in plan.terms if bt.term.stage == "body"]
+    moved = ["        " + line for line in _body_lines([bt for bt in body_terms if bt.term.target in VECTOR_RATES], dim)]
+    moved += [f"        dv[i, {d}] = acc_dv{d} + gravity[{d}]" for d in range(dim)]
     moved += [f"        {t}[i, {d}] = acc_{t}{d}" for t in vectors[1:] for d in range(dim)]
+    sources = ["    " + line for line in _body_lines([bt for bt in body_terms if bt.term.target not in VECTOR_RATES], dim)]
     lines = [
         "n = x.shape[0]",
         *_uniform_h(shape),
@@ -658,6 +498,7 @@ def _force_pass(plan: PassPlan, shape: LoopShape, families: list[str]) -> str:
         *("    " + line for line in _gate_flags(pair_terms)),
         *("    " + line for line in init),
         *("    " + line for line in _neighbour_loop(shape, body, skip_self=True, gradient=gradient)),
+        *sources,
         "    if i_moves:",
         *moved,
         "    else:",
@@ -666,29 +507,31 @@ def _force_pass(plan: PassPlan, shape: LoopShape, families: list[str]) -> str:
         "    nn[i] = acc_nn",
         "    rmin[i] = acc_rmin",
     ]
-    return _signature(plan.name, outputs, families, ["gravity"], shape) + "\n" + textwrap.indent("\n".join(lines), "    ")
+    return _signature(plan.name, outputs, slots, ["gravity"], shape) + "\n" + textwrap.indent("\n".join(lines), "    ")
 
 
-def _pass_source(plan: PassPlan, shape: LoopShape, families: list[str]) -> str:
+def _body_lines(terms: list[BoundTerm], dim: int) -> list[str]:
+    """Each body term's per-particle contribution added to its rate's accumulator (after the
+    neighbour loop: a vector rate for moving particles, a scalar one for every particle the pass
+    computes)."""
+    lines = []
+    for k, bt in enumerate(terms):
+        call = f"{bt.alias}(i{''.join(f', {name}' for name in bt.term.reads)}, {bt.params})"
+        target = bt.term.target
+        own = [f"body_{k} = {call}", *(f"acc_{target}{d} += body_{k}[{d}]" for d in range(dim))] \
+            if target in VECTOR_RATES else [f"acc_{target} += {call}"]
+        lines += [f"if {_gate_condition(bt.gate)}:", *("    " + line for line in own)] if bt.gate else own
+    return lines
+
+
+def _plan_listing(plan: PassPlan) -> str:
+    """A pass and its terms, as the generated module's docstring lists them."""
+    return "\n".join([f"  {plan.name}:", *(f"    {bt.describe()}" for bt in plan.terms)])
+
+
+def _pass_source(plan: PassPlan, shape: LoopShape, slots: list[str]) -> str:
     writer = {"sum": _sum_pass, "particle": _particle_pass, "force": _force_pass}[plan.kind]
-    return writer(plan, shape, families)
-
-
-def _plan(terms: list[_BoundTerm]) -> tuple[list[PassPlan], dict[str, list[PassPlan]]]:
-    """The evaluation's passes (ending with the force pass) and each family's periodic passes."""
-    evaluation = [bt for bt in terms if bt.term.schedule == "evaluation"]
-    force = [bt for bt in evaluation if bt.term.stage in ("force", "gradient")]
-    if sum(bt.term.stage == "gradient" for bt in force) > 1:
-        raise ValueError("more than one plugin corrects the kernel gradient")
-    passes = plan_passes([bt for bt in evaluation if bt.term.stage in ("sum", "particle")])
-    # the force pass's targets: every rate it fills besides dv (the vector dx included)
-    targets = sorted({bt.term.target for bt in force if bt.term.target not in ("", "dv")})
-    passes.append(PassPlan("force_pass", "force", force, targets))
-    periodic: dict[str, list[PassPlan]] = {}
-    for bt in terms:
-        if bt.term.schedule == "periodic":
-            periodic.setdefault(bt.family, []).append(bt)  # type: ignore[arg-type]
-    return passes, {family: plan_passes(bts, f"{family}_") for family, bts in periodic.items()}  # type: ignore[arg-type]
+    return writer(plan, shape, slots)
 
 
 def _package_sources(funcs: list[Any]) -> list[str]:
@@ -713,20 +556,18 @@ def generate(plugins: dict[str, Plugin], dimension: int, periodic: tuple[bool, .
     """Write the source of the compiled passes for this plugin choice, dimension and periodic axes;
     ``one_h``: the scene starts with one smoothing length for every particle (the passes then
     use it as a constant unless a term changes h); ``parallel``: threaded loops (pranges)."""
-    kernel = plugins["kernel"]
-    boundary = plugins["boundary"]
-    smoothing = plugins.get("smoothing_length")
-    assert isinstance(kernel, KernelPlugin) and isinstance(boundary, BoundaryPlugin)
-    walls_in_sums = boundary.walls_in_sums
-    pair_average = smoothing.pair_average if isinstance(smoothing, SmoothingLengthPlugin) else "mean_h"
+    kernel = role(plugins, KernelPlugin)
+    walls_in_sums = role(plugins, BoundaryPlugin).walls_in_sums
+    smoothing = role(plugins, SmoothingLengthPlugin, optional=True)
+    pair_average = smoothing.pair_average if smoothing is not None else "mean_h"
     terms, fields = _collect_terms(plugins, dimension)
     if one_h and not any("h" in bt.term.changes for bt in terms):
         pair_average = UNIFORM_H
     if not walls_in_sums and any(bt.term.pairs in ("wall_fluid", "mirror_fluid") for bt in terms):
         raise ValueError("wall_fluid and mirror_fluid terms need a boundary plugin whose walls take part in the sums")
     shape = LoopShape(dimension, tuple(periodic) or (False,) * dimension, pair_average, walls_in_sums, fields, parallel)
-    families = sorted({bt.family for bt in terms}, key=list(FAMILIES).index)
-    passes, periodic_passes = _plan(terms)
+    slots = [slot for slot in slots_in_rank_order(plugins) if any(bt.slot == slot for bt in terms)]
+    passes, periodic_passes = plan(terms)
 
     imports = []
     gradient = ("kernel_dshape_over_q", kernel.dshape_over_q) if kernel.dshape_over_q else ("kernel_dshape", kernel.dshape)
@@ -735,10 +576,12 @@ def generate(plugins: dict[str, Plugin], dimension: int, periodic: tuple[bool, .
     for alias, func in kernel_functions + [(bt.alias, bt.term.func) for bt in terms]:
         py = getattr(func, "py_func", func)
         imports.append(f"from {py.__module__} import {py.__name__} as {alias}")
-    choice = "\n".join(f"  {family}: {type(plugins[family]).__module__}.{type(plugins[family]).__name__}" for family in FAMILIES if family in plugins)
+    choice = "\n".join(f"  {slot}: {type(plugins[slot]).__module__}.{type(plugins[slot]).__name__}"
+                       for slot in slots_in_rank_order(plugins))
     order = " -> ".join(p.name for p in passes)
-    every = "".join(f"\nEvery {plugins[family].interval_steps()} steps ({family}): " + " -> ".join(p.name for p in plans)
-                    for family, plans in periodic_passes.items())
+    every = "".join(f"\nEvery {plugins[slot].interval_steps()} steps ({slot}): " + " -> ".join(p.name for p in plans)
+                    for slot, plans in periodic_passes.items())
+    listing = "\n".join(_plan_listing(p) for p in [*passes, *(p for plans in periodic_passes.values() for p in plans)])
     periodic_axes = ", ".join("xyz"[d] for d in range(dimension) if shape.periodic[d]) or "none"
     header = f'''"""Compiled passes generated by sphfw.assembly; regenerated from the plugins, do not edit.
 
@@ -747,6 +590,9 @@ walls {"take part in the interior sums" if walls_in_sums else "act on the fluid 
 Plugins:
 {choice}
 One evaluation: {order}{every}
+
+The plan (sphfw.planner: terms ordered by the fields they read and change):
+{listing}
 """
 import numpy as np
 from numba import njit, prange
@@ -760,7 +606,7 @@ OUTSIDE = {OUTSIDE}
 SUPPORT = {float(kernel.support)!r}
 '''
     all_passes = passes + [p for plans in periodic_passes.values() for p in plans]
-    parts = [header, _kernel_pair_function(dimension, kernel.dshape_over_q is not None), *(_pass_source(p, shape, families) for p in all_passes),
+    parts = [header, _kernel_pair_function(dimension, kernel.dshape_over_q is not None), *(_pass_source(p, shape, slots) for p in all_passes),
              _point_weights_function(shape)]
     source = "\n\n\n".join(p.strip("\n") for p in parts if p) + "\n"
     deps = _package_sources(funcs)
@@ -769,7 +615,7 @@ SUPPORT = {float(kernel.support)!r}
         digest.update(text.encode())
     rates = {bt.term.rate_of: bt.term.target for bt in passes[-1].terms if bt.term.rate_of}
     rates.update({bt.term.rate_of: bt.term.writes[0] for plan in passes[:-1] for bt in plan.terms if bt.term.rate_of})
-    return SchemeSource(source, digest.hexdigest()[:16], families, passes, periodic_passes, rates, fields,
+    return SchemeSource(source, digest.hexdigest()[:16], slots, passes, periodic_passes, rates, fields,
                         pair_average == UNIFORM_H)
 
 

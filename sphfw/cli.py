@@ -195,11 +195,12 @@ def validate(config: Path, overrides: tuple[str, ...], allow_import: bool, max_p
 def plugins() -> None:
     """List every installed plugin with its family, package and parameters, then those that fail
     to load and names two distributions register (configs naming those are refused)."""
-    from .registry import ALL_FAMILIES, get_registry
+    from .registry import get_registry
 
     registry = get_registry()
-    for family, description in ALL_FAMILIES.items():
-        click.echo(f"{family}: {description}")
+    for family, declared in registry.families.items():
+        many = " (a list: any number of them)" if declared.cardinality == "many" else ""
+        click.echo(f"{family}: {declared.description}{many}")
         for name in registry.names(family):  # imports the family's plugins: the listing shows their parameters
             info = registry.plugins[family][name]
             fields = info.cls.Parameters.model_fields

@@ -19,44 +19,22 @@ import yaml
 from pydantic import Field, ValidationError
 
 from .errors import ConfigError
-from .materials import MaterialEnergy, MaterialEOS
+from .families import Family
 from .models import StrictModel
 from .plugin import (
     AbsorptionPlugin,
     BoundaryPlugin,
-    EnergyPlugin,
-    EOSPlugin,
     Plugin,
     WallMotionPlugin,
 )
 from .probes import Probes
-from .registry import FAMILIES, Registry, get_registry
+from .registry import Registry, get_registry
+from .roles import role
 from .scene.build import BuiltScene, SceneSpec, build_scene
 from .scene.models import Scene
 from .settings import OutputSettings, RunSettings, check_output_count, check_probes
 from .validation_messages import format_validation_error
 
-DEFAULT_PLUGINS: dict[str, str] = {
-    "kernel": "cubic_spline",
-    "density": "continuity",
-    "density_diffusion": "none",
-    "density_reinitialisation": "none",
-    "smoothing_length": "constant",
-    "eos": "tait",
-    "energy": "none",
-    "heat_conduction": "none",
-    "pressure_gradient": "symmetric",
-    "tensile_correction": "none",
-    "viscosity": "monaghan_artificial",
-    "position_correction": "none",
-    "boundary": "dynamic_particles",
-    "kernel_correction": "none",
-    "integrator": "symplectic",
-    "timestep": "cfl",
-    "neighbour_search": "cell_list",
-    "initial_condition": "rest",
-}
-"""The scheme used for a family the config leaves out (referenced by name only)."""
 
 class Strict(StrictModel):
     pass
@@ -260,12 +238,6 @@ def _absorbers(registry: Registry, scene: Scene, source: str, allow_import: bool
     return absorbers, sections
 
 
-def _resolve_plugin(registry: Registry, family: str, section: Any, source: str,
-                    allow_import: bool = False) -> tuple[Plugin, dict[str, Any]]:
-    return plugin_from_section(registry, family, section, source, ("physics", family), DEFAULT_PLUGINS[family],
-                               allow_import)
-
-
 def plugin_from_section(registry: Registry, family: str, section: Any, source: str, key: tuple[str | int, ...],
                         default: str | None = None, allow_import: bool = False) -> tuple[Plugin, dict[str, Any]]:
     """A plugin from its config section (a name, or a mapping of ``name`` and parameters), with
@@ -289,39 +261,60 @@ def plugin_from_section(registry: Registry, family: str, section: Any, source: s
     return info.cls(params), {"name": info.name, **params.model_dump(mode="json")}
 
 
-def _material_eos(registry: Registry, scene: Scene, own: Plugin, own_section: Any, source: str,
+def _family_sections(family: Family, section: Any, source: str) -> list[tuple[tuple[str | int, ...], Any]]:
+    """(key path, section) of each plugin a config chooses for a family: one for a family of
+    cardinality ``one``, each list entry for ``many`` (a single name or mapping is a list of one,
+    the spelling of a family before it became ``many``; left out: the family's default list)."""
+    key: tuple[str | int, ...] = ("physics", family.key)
+    if family.cardinality == "one":
+        return [(key, section if section is not None else family.default)]
+    if section is None:
+        section = list(family.default or ())
+    elif not isinstance(section, list):
+        section = [section]
+    return [((*key, k), entry) for k, entry in enumerate(section)]
+
+
+def _scheme_plugins(registry: Registry, top: TopLevel, source: str,
+                    allow_import: bool) -> tuple[dict[str, Plugin], dict[str, Any], dict[str, tuple[str, str]]]:
+    """Every chosen plugin by slot (a family's key, or ``<key>.<k>`` for entry k of a ``many``
+    family), in the families' rank order; the resolved ``physics`` section; each slot's key path
+    and plugin name."""
+    plugins: dict[str, Plugin] = {}
+    physics: dict[str, Any] = {}
+    paths: dict[str, tuple[str, str]] = {}
+    for family in registry.scheme_families.values():
+        resolved = []
+        for key, section in _family_sections(family, top.physics.get(family.key), source):
+            plugin, resolved_section = plugin_from_section(registry, family.key, section, source, key,
+                                                           allow_import=allow_import)
+            if family.combine is not None and top.scene.materials:
+                plugin = _per_material(registry, family, plugin, top, source, allow_import)
+            slot = ".".join(map(str, key[1:]))
+            plugins[slot], paths[slot] = plugin, (".".join(map(str, key)), resolved_section["name"])
+            resolved.append(resolved_section)
+        physics[family.key] = resolved if family.cardinality == "many" else resolved[0]
+    return plugins, physics, paths
+
+
+def _per_material(registry: Registry, family: Family, own: Plugin, top: TopLevel, source: str,
                   allow_import: bool) -> Plugin:
-    """The scene's equations of state, one per material: the scene's own fluid (index 0) first,
-    then ``scene.materials`` in their order, each omitted ``eos`` a copy of physics.eos."""
-    assert isinstance(own, EOSPlugin)
-    members: list[tuple[EOSPlugin, float]] = [(own, scene.rho0)]
-    for name, material in scene.materials.items():
-        section = material.eos if material.eos is not None else own_section
-        plugin, _ = plugin_from_section(registry, "eos", section, source, ("scene", "materials", name, "eos"),
-                                        DEFAULT_PLUGINS["eos"], allow_import)
-        assert isinstance(plugin, EOSPlugin)
-        members.append((plugin, material.rho0))
+    """A slot filled per material: the scene's own fluid's plugin (material 0) and each of
+    ``scene.materials``' (its own section, or a copy of physics.<key>), combined as the family says."""
+    assert family.combine is not None
+    members, densities = [own], [top.scene.rho0]
+    for name, material in top.scene.materials.items():
+        section = getattr(material, family.key, None)
+        if section is None:
+            section = top.physics.get(family.key, family.default)
+        plugin, _ = plugin_from_section(registry, family.key, section, source,
+                                        ("scene", "materials", name, family.key), family.default, allow_import)  # type: ignore[arg-type]
+        members.append(plugin)
+        densities.append(material.rho0)
     try:
-        return MaterialEOS(members, list(scene.materials))
+        return family.combine(members, list(top.scene.materials), densities)
     except ConfigError as exc:
         raise ConfigError(f"{source}: {exc}") from None
-
-
-def _material_energy(registry: Registry, scene: Scene, own: Plugin, own_section: Any, source: str,
-                     allow_import: bool) -> Plugin:
-    """The scene's energy equations, one per material as for the EOS, each omitted ``energy``
-    physics.energy; ``own`` alone when every material has the same (one term each, no branch)."""
-    assert isinstance(own, EnergyPlugin)
-    members = [own]
-    for name, material in scene.materials.items():
-        section = material.energy if material.energy is not None else own_section
-        plugin, _ = plugin_from_section(registry, "energy", section, source, ("scene", "materials", name, "energy"),
-                                        DEFAULT_PLUGINS["energy"], allow_import)
-        assert isinstance(plugin, EnergyPlugin)
-        members.append(plugin)
-    if all(type(m) is type(own) and m.params == own.params for m in members):
-        return own
-    return MaterialEnergy(members, list(scene.materials))
 
 
 def resolve(data: dict[str, Any], source: str = "<config>", allow_import: bool = False) -> ResolvedConfig:
@@ -334,24 +327,18 @@ def resolve(data: dict[str, Any], source: str = "<config>", allow_import: bool =
     top.scene.check(source)
     check_probes(top.output, top.scene.dimension, source)
     check_output_count(top.output, top.run.t_end, source)
-    unknown = [f for f in top.physics if f not in FAMILIES]
-    if unknown:
-        close = difflib.get_close_matches(unknown[0], list(FAMILIES), n=1, cutoff=0.5)
-        hint = f"; did you mean {close[0]!r}?" if close else ""
-        raise ConfigError(f"{source}: physics.{unknown[0]}: unknown plugin family{hint} (families: {', '.join(FAMILIES)})")
     registry = get_registry()
-    plugins: dict[str, Plugin] = {}
-    physics: dict[str, Any] = {}
-    for family in FAMILIES:
-        plugins[family], physics[family] = _resolve_plugin(registry, family, top.physics.get(family), source,
-                                                           allow_import)
-    if top.scene.materials:
-        plugins["eos"] = _material_eos(registry, top.scene, plugins["eos"], top.physics.get("eos"), source, allow_import)
-        plugins["energy"] = _material_energy(registry, top.scene, plugins["energy"], top.physics.get("energy"),
-                                             source, allow_import)
-    for family, plugin in plugins.items():
+    families = registry.scheme_families
+    unknown = [f for f in top.physics if f not in families]
+    if unknown:
+        close = difflib.get_close_matches(unknown[0], list(families), n=1, cutoff=0.5)
+        hint = f"; did you mean {close[0]!r}?" if close else ""
+        raise ConfigError(f"{source}: physics.{unknown[0]}: unknown plugin family{hint} (families: {', '.join(families)})")
+    plugins, physics, paths = _scheme_plugins(registry, top, source, allow_import)
+    for slot, plugin in plugins.items():
         if top.scene.dimension not in plugin.dimensions:
-            raise ConfigError(f"{source}: physics.{family}: {physics[family]['name']} works in "
+            path, name = paths[slot]
+            raise ConfigError(f"{source}: {path}: {name} works in "
                               f"{' and '.join(map(str, plugin.dimensions))} dimensions, not in the scene's "
                               f"{top.scene.dimension} (scene.dimension)")
     for plugin in plugins.values():
@@ -372,9 +359,7 @@ def resolve(data: dict[str, Any], source: str = "<config>", allow_import: bool =
     }
     cfg = ResolvedConfig(resolved, top.scene, top.run, top.output, plugins, source, wall_motions, absorbers)
     cfg.built = build_scene(cfg.scene_spec())
-    boundary = plugins["boundary"]
-    assert isinstance(boundary, BoundaryPlugin)
-    Probes.of(top.output, boundary, cfg.built.fields, source)  # the fields they sample exist in this scheme
+    Probes.of(top.output, role(plugins, BoundaryPlugin), cfg.built.fields, source)  # the fields they sample exist in this scheme
     return cfg
 
 
@@ -409,22 +394,22 @@ def json_schema() -> dict[str, Any]:
     schema = TopLevel.model_json_schema()
     registry = get_registry()
     families: dict[str, Any] = {}
-    for family, description in FAMILIES.items():
+    for key, family in registry.scheme_families.items():
         choices = []
-        for name in registry.names(family):
-            sub = registry.plugins[family][name].cls.Parameters.model_json_schema()
+        for name in registry.names(key):
+            sub = registry.plugins[key][name].cls.Parameters.model_json_schema()
             sub.setdefault("properties", {})["name"] = {"const": name}
             sub["required"] = ["name", *sub.get("required", [])]
             sub["title"] = name
             choices.append(sub)
-        families[family] = {
-            "description": f"{description}; default {DEFAULT_PLUGINS[family]!r}",
-            "anyOf": [{"type": "string", "enum": registry.names(family)}, *choices],
-        }
+        one = {"anyOf": [{"type": "string", "enum": registry.names(key)}, *choices]}
+        if family.cardinality == "many":  # a list, or one entry alone (its spelling before it became many)
+            one = {"anyOf": [{"type": "array", "items": one}, *one["anyOf"]]}
+        families[key] = {"description": f"{family.description}; default {family.default_text}", **one}
     schema["properties"]["physics"] = {
         "type": "object",
         "additionalProperties": False,
         "properties": families,
-        "description": "one plugin per family",
+        "description": "one plugin per family (a list for a family of cardinality many)",
     }
     return schema

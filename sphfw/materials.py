@@ -51,6 +51,11 @@ class MaterialEOS(EOSPlugin):
         self.uses_time_step = any(plugin.uses_time_step for plugin in self.plugins)  # type: ignore[misc]
         self.uses_time = any(plugin.uses_time for plugin in self.plugins)
 
+    @classmethod
+    def combine(cls, members: list[Plugin], names: list[str], densities: list[float]) -> Plugin:
+        """The slot's plugin for a scene of several materials (``Family.combine`` of the EOS)."""
+        return cls([(plugin, rho0) for plugin, rho0 in zip(members, densities, strict=True)], names)  # type: ignore[misc]
+
     @property
     def members(self) -> list[EOSPlugin]:
         return self.plugins
@@ -97,9 +102,11 @@ class MaterialEOS(EOSPlugin):
 
     def check_plugins(self, plugins: dict[str, Plugin]) -> None:
         """Each member against the other plugins, with its own material's energy equation."""
-        energies = plugins["energy"].members if "energy" in plugins else []
+        energy = next(((key, plugin) for key, plugin in plugins.items() if isinstance(plugin, EnergyPlugin)), None)
+        energies = energy[1].members if energy else []
         for k, (name, plugin) in enumerate(zip(self.names, self.plugins)):
-            _check_as_material(name, plugin, {**plugins, "energy": energies[k]} if len(energies) > 1 else plugins)
+            own = {**plugins, energy[0]: energies[k]} if energy and len(energies) > 1 else plugins
+            _check_as_material(name, plugin, own)
 
 
 class MaterialEnergy(EnergyPlugin):
@@ -115,6 +122,15 @@ class MaterialEnergy(EnergyPlugin):
         super().__init__(NoParameters())
         self.plugins = members
         self.names = ["", *names]
+
+    @classmethod
+    def combine(cls, members: list[Plugin], names: list[str], densities: list[float]) -> Plugin:
+        """The slot's plugin for a scene of several materials (``Family.combine`` of the energy
+        equation): the scene's own alone when every material has the same (one term each, no branch)."""
+        own = members[0]
+        if all(type(m) is type(own) and m.params == own.params for m in members):
+            return own
+        return cls(members, names)  # type: ignore[arg-type]
 
     @property
     def members(self) -> list[Plugin]:

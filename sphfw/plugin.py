@@ -36,10 +36,14 @@ parameters:
   gradw, *reads, params)`` returns the D-tuple that replaces ``gradw`` in every force term of the
   pair, e.g. ``L_i grad_i W_ij`` with a correction matrix from earlier passes (Bonet & Lok 1999).
   Sum passes keep the plain kernel gradient, so the correction can be built from it.
+* ``stage="body"``: ``f(i, *reads, params)``, a per-particle contribution to a force-pass rate,
+  added once per particle after its neighbour loop: for ``dv`` a tuple of at least D entries (a
+  body force per unit mass, a drag; fluid particles only), for a scalar rate a float (a source).
 
-A right-hand-side evaluation is an ordered list of passes (``sphfw.assembly.plan_passes``): the
-``sum`` and ``particle`` terms in family order, grouped into as few neighbour and per-particle
-passes as their data flow allows, then one force pass with every ``force`` term. Terms with
+A right-hand-side evaluation is an ordered list of passes (``sphfw.planner``): the ``sum`` and
+``particle`` terms ordered by the fields they read and change, grouped into as few neighbour and
+per-particle passes as that order allows, then one force pass with every ``force`` and ``body``
+term. Terms with
 ``schedule="periodic"`` form a separate list of passes that runs every
 :meth:`Plugin.interval_steps` steps instead (e.g. a Shepard density filter).
 
@@ -63,7 +67,7 @@ from pydantic import ConfigDict
 from .models import StrictModel
 from .neighbours import cell_order, point_neighbours
 
-Stage = Literal["sum", "particle", "force", "gradient"]
+Stage = Literal["sum", "particle", "force", "gradient", "body"]
 Schedule = Literal["evaluation", "periodic"]
 Pairs = Literal["interior", "fluid_wall", "wall_fluid", "mirror_fluid"]
 Particles = Literal["all", "wall"]
@@ -176,6 +180,10 @@ class Term:
     schedule: Schedule = "evaluation"
     """``"evaluation"``: part of every right-hand-side evaluation; ``"periodic"``: run every
     ``interval_steps()`` steps of the plugin, between two steps (``sum`` and ``particle`` only)."""
+    triggered_by: tuple[str, ...] = ()
+    """For a wall ``particle`` term: part of the scheme only where another term changes one of
+    these fields on the wall particles, and run after it (an EOS's inverse, giving walls whose
+    pressure a wall treatment sets the matching density and sound speed)."""
     within_material: bool = False
     """For a pair term on a scalar: in a scene of several materials it sums over neighbours of
     i's own material only. A density diffusion smooths rho as the noise of one field; across an
@@ -186,8 +194,12 @@ class Term:
         # Field names are checked by the assembler, which knows the fields the chosen plugins bring.
         if self.stage == "particle" and not self.writes:
             raise ValueError(f"particle term {self.func} must declare what it writes")
-        if self.stage in ("sum", "force") and not self.target:
-            raise ValueError(f"pair term {self.func} must declare its target")
+        if self.stage in ("sum", "force", "body") and not self.target:
+            raise ValueError(f"{self.stage} term {self.func} must declare its target")
+        if self.stage == "body" and (self.rate_of or self.writes or self.schedule != "evaluation"):
+            raise ValueError(f"body term {self.func} adds to a force-pass rate: no writes, rate_of or schedule")
+        if self.triggered_by and (self.stage != "particle" or self.particles != "wall"):
+            raise ValueError(f"term {self.func}: triggered_by applies to wall particle terms")
         if self.stage == "gradient" and (self.target or self.writes or self.rate_of):
             raise ValueError(f"gradient term {self.func} returns the corrected kernel gradient: no target or writes")
         if self.stage == "sum" and self.target in ("kind", *VECTOR_FIELDS):
@@ -308,7 +320,7 @@ class Plugin:
 
     def start(self, fields: dict[str, np.ndarray], ctx: SceneContext) -> None:
         """Set this plugin's fields once the scene's initial state is built (plugins are called
-        in family order, after the initial condition); nothing by default. E.g. an evolved
+        in the families' rank order, after the initial condition); nothing by default. E.g. an evolved
         pressure from the density (EDAC), a wall's prescribed velocity kept apart (Adami walls),
         the starting value of an evolved coefficient."""
 
@@ -389,11 +401,13 @@ class EOSPlugin(Plugin):
         return self.density_for_pressure(p, ctx), np.zeros_like(p)
 
     def wall_state_term(self) -> Term | None:
-        """A particle term ``f(i, p, rho, params)`` (the EOS's own run-time parameters) returning
+        """A wall particle term ``f(i, p, rho, params)`` (the EOS's own run-time parameters) returning
         (p, rho, c) for a particle whose pressure another plugin set: the EOS inverted, with its
-        pressure floor applied. The assembler runs it for wall particles right after a boundary
-        term writes their pressure (walls extrapolated from the fluid, Adami et al. 2012); None
-        if the EOS cannot give the density from the pressure alone (p(rho, e))."""
+        pressure floor applied, declared with ``triggered_by=("p",)`` and listed among the EOS's
+        ``terms()``, so that the planner runs it for the walls after a wall treatment writes their
+        pressure (walls extrapolated from the fluid, Adami et al. 2012); None if the EOS cannot
+        give the density from the pressure alone (p(rho, e)). Wall treatments ask it whether the
+        EOS can."""
         return None
 
     def density_for_pressure(self, p: np.ndarray, ctx: SceneContext) -> np.ndarray:

@@ -1,4 +1,5 @@
-"""Plugin registry: families discovered from entry-point groups ``sphfw.<family>``.
+"""Plugin registry: the declared families (``sphfw.families``) and their plugins, discovered from
+entry-point groups ``sphfw.<family>``.
 
 Modelled on xarray's backend entry points: every installed distribution may add plugins to a
 family. Discovery is lazy: the registry reads the entry points' metadata once (cheap: nothing is
@@ -21,41 +22,8 @@ from importlib.metadata import EntryPoint, entry_points
 from pydantic import BaseModel
 
 from .errors import ConfigError
+from .families import Family, read_families
 from .plugin import Plugin
-
-FAMILIES: dict[str, str] = {
-    "kernel": "smoothing kernel W(r, h)",
-    "density": "density formulation (summation or continuity)",
-    "density_diffusion": "diffusive term of the continuity density rate",
-    "density_reinitialisation": "periodic filter of the continuity density (every N steps)",
-    "smoothing_length": "evolution of the smoothing length h",
-    "eos": "equation of state p(rho) or p(rho, e)",
-    "boundary": "wall treatment",
-    "kernel_correction": "correction of the kernel gradient (first-order consistency)",
-    "energy": "energy equation",
-    "heat_conduction": "heat conduction term of the energy equation",
-    "pressure_gradient": "discrete pressure-gradient term of the momentum equation",
-    "tensile_correction": "correction against the tensile instability",
-    "viscosity": "viscosity model",
-    "position_correction": "correction of the particle motion (dx/dt = v + correction)",
-    "integrator": "time integrator",
-    "timestep": "time-step control",
-    "neighbour_search": "neighbour search",
-    "initial_condition": "initial velocity and pressure of the fluid",
-}
-"""Every plugin family of a scheme (a config's ``physics`` section), in the order the assembler
-composes them."""
-SCENE_FAMILIES: dict[str, str] = {
-    "wall_motion": "prescribed motion of a wall entry (a piston, a wave maker's paddle)",
-    "absorption": "wave absorber acting on the fluid after each step (a damping zone)",
-}
-"""Plugin families a scene's entries choose from (``scene.walls.<k>.motion``, ``scene.absorption``)."""
-STUDY_FAMILIES: dict[str, str] = {
-    "metric": "a number a parameter study records from each finished run",
-}
-"""Plugin families outside a scheme, used by the tools around runs."""
-ALL_FAMILIES: dict[str, str] = {**FAMILIES, **SCENE_FAMILIES, **STUDY_FAMILIES}
-"""Every family the registry discovers (entry-point groups ``sphfw.<family>``)."""
 
 
 @dataclass(frozen=True)
@@ -83,12 +51,14 @@ class Registry:
     the first lookup of its family and name. ``Registry(plugins)`` holds a fixed set of loaded
     plugins instead (tests, documentation tools) and discovers nothing."""
 
-    def __init__(self, plugins: Mapping[str, Mapping[str, PluginInfo]] | None = None) -> None:
+    def __init__(self, plugins: Mapping[str, Mapping[str, PluginInfo]] | None = None,
+                 families: Mapping[str, Family] | None = None) -> None:
         self._registrations: dict[str, dict[str, list[Registration]]] | None = None
         self._loaded: dict[tuple[str, str], PluginInfo | str] = {}
         """Each plugin imported so far, or the error it failed with."""
+        self._families = dict(families) if families is not None else None
         if plugins is not None:
-            self._registrations = {family: {} for family in ALL_FAMILIES}
+            self._registrations = {family: {} for family in self.families}
             for family, found in plugins.items():
                 for name, info in found.items():
                     self._registrations.setdefault(family, {})[name] = [Registration(family, name, info.package,
@@ -98,11 +68,28 @@ class Registry:
         """The usable plugins by family and name, each imported when first read (iterating a
         family imports all of it); broken and doubly registered names are not in it."""
 
+    @property
+    def families(self) -> dict[str, Family]:
+        """Every declared family by key (``sphfw.families`` entry points), scheme families in
+        rank order; the declarations are imported on first use."""
+        if self._families is None:
+            self._families = read_families()
+        return self._families
+
+    def section_families(self, section: str) -> dict[str, Family]:
+        """The families of one section: ``physics`` (a scheme's), ``scene`` or ``study``."""
+        return {key: family for key, family in self.families.items() if family.section == section}
+
+    @property
+    def scheme_families(self) -> dict[str, Family]:
+        """The families a config's ``physics`` section chooses from, in rank order."""
+        return self.section_families("physics")
+
     def registrations(self, family: str) -> dict[str, list[Registration]]:
         """The entry points of a family by name (more than one where distributions collide),
         from metadata alone: nothing is imported."""
         if self._registrations is None:
-            self._registrations = _read_registrations()
+            self._registrations = _read_registrations(list(self.families))
         return self._registrations.get(family, {})
 
     def names(self, family: str) -> list[str]:
@@ -116,7 +103,7 @@ class Registry:
     def broken(self) -> list[tuple[str, str, str, str]]:
         """(family, name, package, error) of every entry point that fails to load; imports every
         plugin of every family."""
-        for family in ALL_FAMILIES:
+        for family in self.families:
             self.names(family)
         return [(family, name, self.registrations(family)[name][0].package, found)
                 for (family, name), found in self._loaded.items() if isinstance(found, str)]
@@ -125,7 +112,7 @@ class Registry:
     def duplicates(self) -> list[tuple[str, str, list[Registration]]]:
         """(family, name, registrations) of every name two distributions register in one family
         with different objects; from metadata alone."""
-        return [(family, name, regs) for family in ALL_FAMILIES
+        return [(family, name, regs) for family in self.families
                 for name, regs in sorted(self.registrations(family).items()) if _is_duplicate(regs)]
 
     def info_of(self, family: str, cls: type) -> PluginInfo | None:
@@ -146,8 +133,8 @@ class Registry:
         ConfigError listing what is installed, a broken or doubly registered one a ConfigError
         saying why. An import path (``module:Class``) is refused without being imported, unless
         ``allow_import`` (the command line's ``--allow-import``)."""
-        if family not in ALL_FAMILIES:
-            raise ConfigError(f"unknown plugin family {family!r}; families: {', '.join(ALL_FAMILIES)}")
+        if family not in self.families:
+            raise ConfigError(f"unknown plugin family {family!r}; families: {', '.join(self.families)}")
         where = f"{key_path}: " if key_path else ""
         found = self._lookup(family, name)
         if isinstance(found, PluginInfo):
@@ -177,7 +164,8 @@ class Registry:
             by = " and by ".join(f"{r.package} ({r.value})" for r in regs)
             return f"{family} plugin {name!r} is registered twice: by {by}; uninstall one of them"
         if (family, name) not in self._loaded:
-            self._loaded[family, name] = _load(regs[0])
+            declared = self.families.get(family)
+            self._loaded[family, name] = _load(regs[0], declared.base if declared else Plugin)
         found = self._loaded[family, name]
         if isinstance(found, str):
             return f"{family} plugin {name!r} from {regs[0].package} is installed but failed to load: {found}"
@@ -210,15 +198,15 @@ class _Families(Mapping[str, Mapping[str, PluginInfo]]):
         self._registry = registry
 
     def __getitem__(self, family: str) -> Mapping[str, PluginInfo]:
-        if family not in ALL_FAMILIES:
+        if family not in self._registry.families:
             raise KeyError(family)
         return _Family(self._registry, family)
 
     def __iter__(self) -> Iterator[str]:
-        return iter(ALL_FAMILIES)
+        return iter(self._registry.families)
 
     def __len__(self) -> int:
-        return len(ALL_FAMILIES)
+        return len(self._registry.families)
 
 
 def _is_duplicate(regs: list[Registration]) -> bool:
@@ -227,12 +215,13 @@ def _is_duplicate(regs: list[Registration]) -> bool:
     return len({r.value for r in regs}) > 1
 
 
-def _load(reg: Registration) -> PluginInfo | str:
-    """Import an entry point's plugin class and check it; the error as a string if that fails."""
+def _load(reg: Registration, base: type[Plugin]) -> PluginInfo | str:
+    """Import an entry point's plugin class and check it against its family's base class; the
+    error as a string if that fails."""
     try:
         assert reg.entry_point is not None
         cls = reg.entry_point.load()
-        if not (isinstance(cls, type) and issubclass(cls, Plugin) and cls.family == reg.family
+        if not (isinstance(cls, type) and issubclass(cls, base) and cls.family == reg.family
                 and isinstance(cls.Parameters, type) and issubclass(cls.Parameters, BaseModel)):
             raise TypeError(f"{reg.value} is not a sphfw {reg.family} plugin class")
     except Exception as exc:  # noqa: BLE001 - a broken third-party plugin must not take the others down
@@ -256,11 +245,11 @@ def _distribution_name(ep: EntryPoint) -> str:
     return dist.name if dist is not None else "<unknown distribution>"
 
 
-def _read_registrations() -> dict[str, dict[str, list[Registration]]]:
+def _read_registrations(families: list[str]) -> dict[str, dict[str, list[Registration]]]:
     """Every family's entry points by name, read once from the installed distributions' metadata."""
     installed = entry_points()
     found: dict[str, dict[str, list[Registration]]] = {}
-    for family in ALL_FAMILIES:
+    for family in families:
         by_name = found[family] = {}
         for ep in installed.select(group=f"sphfw.{family}"):
             by_name.setdefault(ep.name, []).append(Registration(family, ep.name, _distribution_name(ep), ep.value, ep))

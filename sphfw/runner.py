@@ -79,8 +79,8 @@ def package_versions(cfg: ResolvedConfig) -> dict[str, str]:
     distribution of every plugin the config chose: what a run's results depend on."""
     versions = {"python": platform.python_version(), "sphfw": __version__}
     registry = get_registry()
-    chosen = {info.package for family, plugin in cfg.plugins.items()
-              if (info := registry.info_of(family, type(plugin))) is not None}
+    chosen = {info.package for plugin in cfg.plugins.values()
+              if (info := registry.info_of(plugin.family, type(plugin))) is not None}
     for dist in [*CORE_DISTRIBUTIONS, *sorted(chosen - {"sphfw"})]:
         try:
             versions[dist] = metadata.version(dist)
@@ -403,8 +403,8 @@ def _run(sim: Simulation, outdir: Path, show_progress: bool, compile_seconds: fl
              __version__, state.n, int((state.fields["kind"] == FLUID).sum()), ctx.dimension, ctx.h, ctx.sound_speed)
     log.info("compiled passes: %s", sim.evaluate.scheme.path)
     log.info("set-up and compilation took %.2f s", compile_seconds)
-    for family, params in zip(sim.evaluate.scheme.source.families_with_terms, sim.evaluate.params):
-        log.info("run-time parameters of %s (%s): %s", family, type(cfg.plugins[family]).__name__, params)
+    for slot, params in zip(sim.evaluate.scheme.source.slots_with_terms, sim.evaluate.params):
+        log.info("run-time parameters of %s (%s): %s", slot, type(cfg.plugins[slot]).__name__, params)
     versions = package_versions(cfg)
     log.info("versions: %s", ", ".join(f"{k} {v}" for k, v in versions.items()))
     attrs = {"sphfw_version": __version__, "versions": json.dumps(versions), "config": cfg.to_yaml(),

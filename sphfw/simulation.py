@@ -31,6 +31,7 @@ from .plugin import (
     TimestepPlugin,
     WallMotionPlugin,
 )
+from .roles import role
 from .scene.build import WALL_ENTRY, BuiltScene
 from .scene.geometry import Wall
 
@@ -92,14 +93,12 @@ def prepare(cfg: ResolvedConfig) -> tuple[State, Evaluator, BuiltScene]:
     h = fields["h"]
     scheme = load_scheme(plugins, ctx.dimension, tuple(bool(length > 0) for length in period),
                          one_h=bool(h.size) and bool(np.all(h == h[0])), parallel=threaded(cfg))
-    kernel = plugins["kernel"]
-    search = plugins["neighbour_search"]
-    assert isinstance(kernel, KernelPlugin) and isinstance(search, NeighbourSearchPlugin)
+    kernel, search = role(plugins, KernelPlugin), role(plugins, NeighbourSearchPlugin)
     n, dim = fields["x"].shape
-    families = scheme.source.families_with_terms
-    params = [padded(plugins[family].runtime_parameters(ctx)) for family in families]
-    stepped = [k for k, family in enumerate(families) if plugins[family].uses_time_step]
-    timed = [k for k, family in enumerate(families) if plugins[family].uses_time]
+    slots = scheme.source.slots_with_terms
+    params = [padded(plugins[slot].runtime_parameters(ctx)) for slot in slots]
+    stepped = [k for k, slot in enumerate(slots) if plugins[slot].uses_time_step]
+    timed = [k for k, slot in enumerate(slots) if plugins[slot].uses_time]
     domain = cfg.scene.domain
     evaluator = Evaluator(
         scheme,
@@ -111,7 +110,7 @@ def prepare(cfg: ResolvedConfig) -> tuple[State, Evaluator, BuiltScene]:
         period,
         params,
         ctx.gravity,
-        {family: plugins[family].interval_steps() for family in scheme.source.periodic},
+        {slot: plugins[slot].interval_steps() for slot in scheme.source.periodic},
         {t: np.empty_like(fields[t]) for t in scheme.source.sum_targets},
         stepped=stepped,
         timed=timed,
@@ -142,11 +141,17 @@ class Simulation:
     health: Health | None = None
     """The checks of ``run.health``, set up by ``from_config`` once the first rates exist."""
 
-    @property
+    @functools.cached_property
     def boundary(self) -> BoundaryPlugin:
-        boundary = self.cfg.plugins["boundary"]
-        assert isinstance(boundary, BoundaryPlugin)
-        return boundary
+        return role(self.cfg.plugins, BoundaryPlugin)
+
+    @functools.cached_property
+    def timestep(self) -> TimestepPlugin:
+        return role(self.cfg.plugins, TimestepPlugin)
+
+    @functools.cached_property
+    def integrator(self) -> IntegratorPlugin:
+        return role(self.cfg.plugins, IntegratorPlugin)
 
     @functools.cached_property
     def diffusivity(self) -> float:
@@ -161,8 +166,7 @@ class Simulation:
         sim = cls(cfg, state, evaluate, built.ctx, moving_walls=moving, walls=built.walls)
         sim.refresh()
         sim.dt_first = sim.dt
-        eos = cfg.plugins["eos"]
-        assert isinstance(eos, EOSPlugin)
+        eos = role(cfg.plugins, EOSPlugin)
         sim.health = Health(cfg.run.health, state, built.ctx, weakly_compressible=eos.weakly_compressible,
                             walls_move=bool(moving) or any(t.velocity is not None for t in cfg.scene.walls))
         return sim
@@ -171,14 +175,11 @@ class Simulation:
         """Recompute the rates and the next time step for the current fields."""
         self.evaluate.time = self.state.time
         self.evaluate(self.state)
-        timestep = self.cfg.plugins["timestep"]
-        assert isinstance(timestep, TimestepPlugin)
-        self.dt, self.dt_limit = timestep.time_step(self.state, self.ctx, self.diffusivity)
+        self.dt, self.dt_limit = self.timestep.time_step(self.state, self.ctx, self.diffusivity)
 
     def advance(self, t_stop: float = np.inf) -> float:
         """One step of the integrator, not beyond ``t_stop``; returns the step size taken."""
-        integrator = self.cfg.plugins["integrator"]
-        assert isinstance(integrator, IntegratorPlugin)
+        integrator = self.integrator
         dt = min(self.dt, t_stop - self.state.time)
         self.evaluate.time_step = dt
         self.evaluate.time = self.state.time + 0.5 * dt

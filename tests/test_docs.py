@@ -22,7 +22,9 @@ from pydantic_core import to_jsonable_python
 
 from sphfw.config import TopLevel
 from sphfw.plugin import KernelPlugin, Parameters
-from sphfw.registry import ALL_FAMILIES, PluginInfo, Registry, get_registry
+from sphfw.registry import PluginInfo, Registry, get_registry
+
+ALL_FAMILIES = get_registry().families
 
 ROOT = Path(__file__).resolve().parents[1]
 BOUNDS = {annotated_types.Gt: ("gt", ">"), annotated_types.Ge: ("ge", "≥"),

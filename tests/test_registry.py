@@ -16,7 +16,9 @@ from conftest import REPO, small_tank
 from sphfw import registry as registry_module
 from sphfw.errors import ConfigError
 from sphfw.plugin import KernelPlugin
-from sphfw.registry import ALL_FAMILIES, Registry, get_registry
+from sphfw.registry import Registry, get_registry
+
+ALL_FAMILIES = get_registry().families
 
 
 def test_every_family_has_builtin_plugins_registered_through_entry_points() -> None:
@@ -195,4 +197,4 @@ def test_builtin_plugins_are_declared_as_entry_points_in_pyproject() -> None:
                if not p.name.startswith("_") and "theory" not in p.relative_to(REPO / "plugins").parts}
     declared = {value.split(":")[0] for group in groups.values() for value in group.values()}
     assert modules == declared, modules ^ declared
-    assert set(groups) == {f"sphfw.{f}" for f in ALL_FAMILIES}
+    assert set(groups) == {"sphfw.families", *(f"sphfw.{f}" for f in ALL_FAMILIES)}

@@ -17,9 +17,10 @@ from sphfw.plugin import (
     SceneContext,
     Term,
 )
-from sphfw.registry import FAMILIES, get_registry
+from sphfw.registry import get_registry
 
 REG = get_registry()
+FAMILIES = REG.scheme_families
 DIM = 2
 CTX = SceneContext(dimension=DIM, dx=0.02, h=0.026, rho0=1000.0, gravity=(0.0, -9.81), fluid_height=1.0,
                    sound_speed=40.0, kernel_at_dx=1000.0)

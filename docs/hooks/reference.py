@@ -30,8 +30,8 @@ from pydantic import BaseModel
 from pydantic.fields import FieldInfo
 from pydantic_core import to_jsonable_python
 
-from sphfw.config import DEFAULT_PLUGINS, TopLevel
-from sphfw.registry import ALL_FAMILIES, FAMILIES, PluginInfo, Registry, get_registry
+from sphfw.config import TopLevel
+from sphfw.registry import PluginInfo, Registry, get_registry
 from sphfw.scene.union import union_members
 
 REFERENCE_DIR = "reference"
@@ -216,7 +216,8 @@ def text_block(text: str) -> list[str]:
 
 
 def plugin_section(info: PluginInfo) -> list[str]:
-    default = " It is the family's default." if DEFAULT_PLUGINS.get(info.family) == info.name else ""
+    declared = get_registry().families.get(info.family)
+    default = " It is the family's default." if declared is not None and declared.default == info.name else ""
     origin = (f"Entry point `{info.name} = {info.value}` in group `sphfw.{info.family}`, "
               f"from the distribution `{info.package}`.{default}")
     lines = [f"## {info.name}", "", origin, ""]
@@ -231,18 +232,23 @@ SCENE_USAGE = {
                    "(the wall stays where it is).",
     "absorption": "Listed in `scene.absorption: [{name: NAME, ...}, ...]`; default none.",
 }
-"""How a config chooses the plugins of each family in ``SCENE_FAMILIES``."""
+"""How a config chooses the plugins of each scene family."""
 
 
 def family_page(registry: Registry, family: str) -> str:
-    if family in FAMILIES:
+    declared = registry.families[family]
+    if declared.section == "physics" and declared.cardinality == "many":
+        usage = (f"Listed in a config as `physics.{family}: [NAME, {{name: NAME, ...}}, ...]`, any number of them, "
+                 f"each adding its terms (a single name or mapping is a list of one); default "
+                 f"`{declared.default_text}`.")
+    elif declared.section == "physics":
         usage = (f"Chosen in a config as `physics.{family}: NAME` or `physics.{family}: {{name: NAME, ...}}`; "
-                 f"default `{DEFAULT_PLUGINS[family]}`.")
+                 f"default `{declared.default_text}`.")
     elif family in SCENE_USAGE:
         usage = SCENE_USAGE[family]
     else:
         usage = "Not part of a scheme: named in a study file's `metrics:` list (`sphfw study`)."
-    description = ALL_FAMILIES[family]
+    description = declared.description
     names = registry.names(family)
     installed = ", ".join(f"[`{name}`](#{github_slug(name)})" for name in names) or "none"
     lines = [f"# {family}", "", f"{description[0].upper()}{description[1:]}. {usage}", "",
@@ -334,9 +340,9 @@ def core_page() -> str:
 def index_page(registry: Registry) -> str:
     lines = ["# Config reference", "", INDEX_INTRO,
              "| family | what it chooses | installed plugins |", "|---|---|---|"]
-    for family, description in ALL_FAMILIES.items():
+    for family, declared in registry.families.items():
         names = ", ".join(f"`{name}`" for name in registry.names(family)) or "none"
-        lines.append(f"| [{family}]({family}.md) | {cell(description)} | {names} |")
+        lines.append(f"| [{family}]({family}.md) | {cell(declared.description)} | {names} |")
     broken = [f"- `{name}` ({family}, from `{package}`): {cell(error)}" for family, name, package, error in registry.broken]
     if broken:
         lines += ["", "Installed but failed to load:", ""] + broken
@@ -346,7 +352,7 @@ def index_page(registry: Registry) -> str:
 def reference_pages(registry: Registry) -> dict[str, str]:
     """Every page of the reference, by its path under docs/."""
     pages = {NAV_PLACEHOLDER: index_page(registry), CORE_PAGE: core_page()}
-    for family in ALL_FAMILIES:
+    for family in registry.families:
         pages[f"{REFERENCE_DIR}/{family}.md"] = family_page(registry, family)
     return pages
 
@@ -354,7 +360,7 @@ def reference_pages(registry: Registry) -> dict[str, str]:
 def reference_nav() -> list[dict[str, str]]:
     """The nav entries of the reference: the overview, the core sections, a page per family."""
     return [{"Overview": NAV_PLACEHOLDER}, {"Config sections": CORE_PAGE},
-            *({family: f"{REFERENCE_DIR}/{family}.md"} for family in ALL_FAMILIES)]
+            *({family: f"{REFERENCE_DIR}/{family}.md"} for family in get_registry().families)]
 
 
 def _expand_placeholder(nav: list[Any]) -> bool:

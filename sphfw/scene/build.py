@@ -33,7 +33,8 @@ from ..plugin import (
     SceneContext,
     WallMotionPlugin,
 )
-from ..registry import FAMILIES, registered_name
+from ..registry import registered_name
+from ..roles import role
 from . import geometry
 from .limits import check_size, expected_particles
 from .models import Scene
@@ -81,9 +82,9 @@ def build_scene(spec: SceneSpec) -> BuiltScene:
         with np.errstate(all="ignore"):
             ctx = scene_context(spec)
             fields = build_particles(spec, ctx)
-            for family, plugin in spec.plugins.items():
+            for slot, plugin in spec.plugins.items():
                 plugin.check_scene(ctx, fields)
-                _check_runtime_parameters(family, plugin.runtime_parameters(ctx))
+                _check_runtime_parameters(slot, plugin.runtime_parameters(ctx))
     except ConfigError as exc:
         message = str(exc)
         raise ConfigError(message if message.startswith(spec.source) else f"{spec.source}: {message}") from None
@@ -96,8 +97,7 @@ def build_scene(spec: SceneSpec) -> BuiltScene:
 def scene_context(spec: SceneSpec) -> SceneContext:
     """Scene numbers plugins derive their run-time parameters from (h, g, H, c0)."""
     scene = spec.scene
-    kernel = spec.plugins["kernel"]
-    assert isinstance(kernel, KernelPlugin)
+    kernel = role(spec.plugins, KernelPlugin)
     dim = scene.dimension
     gravity = tuple(float(g) for g in (scene.gravity or [0.0] * dim))
     g_norm = float(np.linalg.norm(gravity))
@@ -114,10 +114,8 @@ def scene_context(spec: SceneSpec) -> SceneContext:
                        block_bounds=tuple((tuple(map(float, lower)), tuple(map(float, upper))) for lower, upper in bounds),
                        kernel_support=float(kernel.support),
                        kernel_at_dx=kernel.normalisation(dim) / h**dim * kernel.shape(scene.dx / h, dim))
-    eos, integrator = spec.plugins["eos"], spec.plugins["integrator"]
-    assert isinstance(eos, EOSPlugin) and isinstance(integrator, IntegratorPlugin)
-    ctx.sound_speed = eos.sound_speed(ctx)
-    ctx.courant_number = integrator.default_cfl
+    ctx.sound_speed = role(spec.plugins, EOSPlugin).sound_speed(ctx)
+    ctx.courant_number = role(spec.plugins, IntegratorPlugin).default_cfl
     return ctx
 
 
@@ -163,8 +161,7 @@ def build_particles(spec: SceneSpec, ctx: SceneContext) -> dict[str, np.ndarray]
     if MATERIAL_FIELD in fields:
         fields[MATERIAL_FIELD][:] = material
         fields["rho"][:] = np.asarray(ctx.material_densities)[material]
-    initial, eos = spec.plugins["initial_condition"], spec.plugins["eos"]
-    assert isinstance(initial, InitialConditionPlugin) and isinstance(eos, EOSPlugin)
+    initial, eos = role(spec.plugins, InitialConditionPlugin), role(spec.plugins, EOSPlugin)
     g = float(np.linalg.norm(ctx.gravity))
     with np.errstate(all="ignore"):  # values the config makes non-finite are reported below, by key
         if scene.hydrostatic_start and g > 0:
@@ -174,7 +171,7 @@ def build_particles(spec: SceneSpec, ctx: SceneContext) -> dict[str, np.ndarray]
             else:
                 log.warning("%s: physics.initial_condition: %s gives no hydrostatic start; the scene starts at "
                             "each material's rho0 under gravity (scene.hydrostatic_start: false says so)",
-                            spec.source, registered_name("initial_condition", type(initial)))
+                            spec.source, registered_name(initial.family, type(initial)))
         _set_block_states(spec, ctx, fields, [len(points) for points in blocks])
     fields[WALL_ENTRY] = np.concatenate([np.full(len(fluid), -1), *(np.full(len(t), k) for k, t in enumerate(tanks))])
     _set_wall_velocities(spec, fields)
@@ -184,9 +181,8 @@ def build_particles(spec: SceneSpec, ctx: SceneContext) -> dict[str, np.ndarray]
         fields[MIRROR_MAP_FIELD][len(fluid):] = np.concatenate([maps for _, maps in mirrors] or [np.zeros((0, dim, dim))])
     with np.errstate(all="ignore"):
         initial.apply(fields, fields["kind"] == FLUID, ctx, eos)
-        for family in FAMILIES:
-            if family in spec.plugins:
-                spec.plugins[family].start(fields, ctx)
+        for plugin in spec.plugins.values():  # in the families' rank order
+            plugin.start(fields, ctx)
     _check_finite_start(spec, fields)
     return fields
 
@@ -206,9 +202,7 @@ def _check_finite_start(spec: SceneSpec, fields: dict[str, np.ndarray]) -> None:
 def wall_points(spec: SceneSpec, k: int) -> np.ndarray:
     """The particles of ``scene.walls.<k>`` as the boundary plugin lays them out."""
     tank = spec.scene.walls[k]
-    boundary = spec.plugins["boundary"]
-    assert isinstance(boundary, BoundaryPlugin)
-    layout = boundary.wall_layout()
+    layout = role(spec.plugins, BoundaryPlugin).wall_layout()
     layers = layout.layers or tank.layers
     spacing = spec.scene.dx / layout.spacing_ratio
     try:
@@ -226,15 +220,18 @@ def wall_mirror(spec: SceneSpec, k: int, points: np.ndarray) -> tuple[np.ndarray
         return spec.walls[k].mirror(points)
     except ValueError as exc:  # a wall of imported points
         raise ConfigError(f"{spec.source}: scene.walls.{k}.{tank.key}: {exc}, which the boundary plugin "
-                          f"{registered_name('boundary', type(spec.plugins['boundary']))} needs (dynamic_particles does not)") from None
+                          f"{_boundary_name(spec)} needs (dynamic_particles does not)") from None
+
+
+def _boundary_name(spec: SceneSpec) -> str:
+    boundary = role(spec.plugins, BoundaryPlugin)
+    return registered_name(boundary.family, type(boundary))
 
 
 def _set_block_states(spec: SceneSpec, ctx: SceneContext, fields: dict[str, np.ndarray], sizes: list[int]) -> None:
     """Each fluid block's own spacing (mass m = rho dx^D and h = h_factor dx), density, pressure
     and velocity, where the config gives them."""
-    kernel = spec.plugins["kernel"]
-    eos = spec.plugins["eos"]
-    assert isinstance(kernel, KernelPlugin) and isinstance(eos, EOSPlugin)
+    kernel, eos = role(spec.plugins, KernelPlugin), role(spec.plugins, EOSPlugin)
     start = 0
     for index, (block, size) in enumerate(zip(spec.scene.fluid, sizes)):
         part = slice(start, start + size)
@@ -279,8 +276,7 @@ def _check_domain(spec: SceneSpec, ctx: SceneContext, x: np.ndarray) -> None:
     if outside.any():
         raise ConfigError(f"scene.domain: {int(outside.sum())} particles (fluid or wall) lie outside the domain "
                           f"(first at {np.round(x[outside][0], 4).tolist()})")
-    kernel = spec.plugins["kernel"]
-    assert isinstance(kernel, KernelPlugin)
+    kernel = role(spec.plugins, KernelPlugin)
     coarsest = max([spec.scene.dx, *(b.dx for b in spec.scene.fluid if b.dx)])
     reach = 2.0 * kernel.support * kernel.h_factor * coarsest * (1.0 + spec.neighbour_skin)
     for axis, length in enumerate(ctx.period):
@@ -300,8 +296,7 @@ def _warn_thin_walls(spec: SceneSpec, ctx: SceneContext) -> None:
     fluid particle next to them, most of all in a corner, sees a truncated wall and can get in.
     (At exactly the support the outer layer adds nothing to the sums: it held the hydrostatic tank
     with Wendland C2, but let a particle into a corner with quartic Lucy and normalised summation.)"""
-    kernel, boundary = spec.plugins["kernel"], spec.plugins["boundary"]
-    assert isinstance(kernel, KernelPlugin) and isinstance(boundary, BoundaryPlugin)
+    kernel, boundary = role(spec.plugins, KernelPlugin), role(spec.plugins, BoundaryPlugin)
     support = kernel.support * ctx.h
     for k, tank in enumerate(spec.scene.walls):
         if boundary.walls_in_sums and tank.layers * spec.scene.dx < support * (1 - 1e-9):

@@ -5,6 +5,7 @@ A plugin (built-in or third-party) imports ``sphfw.sdk`` and its submodules only
 change without notice. docs/plugin_authors.md describes each name.
 
 * plugin classes, one per family, and :class:`Parameters` (a plugin's pydantic settings);
+* :class:`Family`: the declaration of a family (entry-point group ``sphfw.families``);
 * :class:`Term` and :class:`FieldSpec`: a compiled pair or particle function and the fields it
   declares; :class:`SceneContext`: what a plugin knows of the scene (dimension, dx, rho0, ...);
 * the particle kinds (:data:`FLUID`, :data:`BOUNDARY`, :data:`OUTSIDE`) and :class:`State`;
@@ -19,6 +20,8 @@ pass) and ``sphfw.sdk.neighbours`` (the search primitives a neighbour-search plu
 from __future__ import annotations
 
 from ..errors import ConfigError, InstabilityError
+from ..families import Family
+from ..materials import MaterialEnergy, MaterialEOS
 from ..particles import BOUNDARY, FLUID, OUTSIDE, State
 from ..plugin import (
     WALL_ACCELERATION_FIELD,
@@ -68,9 +71,9 @@ from ..vector import (
 __all__ = [
     "BOUNDARY", "FLUID", "OUTSIDE", "WALL_ACCELERATION_FIELD", "WALL_VELOCITY_FIELD",
     "AbsorptionPlugin", "BoundaryPlugin", "ConfigError", "DensityDiffusionPlugin", "DensityPlugin",
-    "DensityReinitialisationPlugin", "EOSPlugin", "EnergyPlugin", "FieldSpec", "HeatConductionPlugin",
+    "DensityReinitialisationPlugin", "EOSPlugin", "EnergyPlugin", "Family", "FieldSpec", "HeatConductionPlugin",
     "InitialConditionPlugin", "InstabilityError", "IntegratorPlugin", "KernelCorrectionPlugin",
-    "KernelPlugin", "MetricPlugin", "NeighbourSearchPlugin", "NoParameters", "Parameters", "Plugin",
+    "KernelPlugin", "MaterialEOS", "MaterialEnergy", "MetricPlugin", "NeighbourSearchPlugin", "NoParameters", "Parameters", "Plugin",
     "PositionCorrectionPlugin", "PressureGradientPlugin", "RigidPose", "SceneContext",
     "SmoothingLengthPlugin", "State", "TensileCorrectionPlugin", "Term", "TimestepPlugin",
     "ViscosityPlugin", "WallLayout", "WallMotionPlugin",

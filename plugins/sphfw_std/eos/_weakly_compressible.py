@@ -30,7 +30,9 @@ class WeaklyCompressibleEOS(EOSPlugin):
     on the class with ``staticmethod``."""
 
     def wall_state_term(self) -> Term:
-        return Term(stage="particle", func=self.wall_state, reads=("p", "rho"), writes=("p", "rho", "c"))
+        """The inverse, run for the wall particles whose pressure a wall treatment sets."""
+        return Term(stage="particle", func=self.wall_state, reads=("p", "rho"), writes=("p", "rho", "c"),
+                    particles="wall", triggered_by=("p",))
 
     def sound_speed(self, ctx: SceneContext) -> float:
         """c0 as given, or 10 times the free-fall speed sqrt(2 g H) of the scene."""

@@ -61,6 +61,7 @@ class EDAC(WeaklyCompressibleEOS):
         return [
             Term(stage="particle", func=constant_sound_speed, writes=("c",)),
             Term(stage="force", func=pressure_rate, reads=("rho", "p", "m", "h"), target="dp", rate_of="p"),
+            self.wall_state_term(),
         ]
 
     wall_state = staticmethod(wall_state)

@@ -38,7 +38,8 @@ class Linear(WeaklyCompressibleEOS):
         return ctx.rho0 + p / ctx.sound_speed**2
 
     def terms(self) -> list[Term]:
-        return [Term(stage="particle", func=pressure_and_sound_speed, reads=("rho",), writes=("p", "c"))]
+        return [Term(stage="particle", func=pressure_and_sound_speed, reads=("rho",), writes=("p", "c")),
+                self.wall_state_term()]
 
     wall_state = staticmethod(wall_state)
 

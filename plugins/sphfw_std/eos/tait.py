@@ -48,7 +48,8 @@ class Tait(WeaklyCompressibleEOS):
         return ctx.rho0 * (1.0 + p / b) ** (1.0 / gamma)
 
     def terms(self) -> list[Term]:
-        return [Term(stage="particle", func=pressure_and_sound_speed, reads=("rho",), writes=("p", "c"))]
+        return [Term(stage="particle", func=pressure_and_sound_speed, reads=("rho",), writes=("p", "c")),
+                self.wall_state_term()]
 
     wall_state = staticmethod(wall_state)
 

@@ -1,0 +1,1 @@
+"""A new sphfw family, ``extra_forces``, declared by a package outside sphfw, with two plugins."""

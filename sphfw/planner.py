@@ -1,0 +1,316 @@
+"""The pass planner: the chosen plugins' terms, ordered by their data flow and grouped into passes.
+
+A term declares the particle fields it ``reads`` and what it changes (``Term.changes``: what it
+writes, the field it is the rate of, a sum's target). The planner orders the ``sum`` and
+``particle`` terms of one right-hand-side evaluation by these declarations alone, never by the
+family a term comes from. For each field F:
+
+1. the terms that change F for every particle come before those that change it for the wall
+   particles only (a wall treatment overwrites the walls' pressure the equation of state gave
+   every particle), and, within each of the two, a term that sets F without reading it comes
+   before one that adjusts it (reads and writes it: a floor, a normalisation);
+2. a term that reads F and does not change it comes after every term that changes F for every
+   particle;
+3. it also comes after the terms that change F for the walls only (it sees the walls' final
+   values), unless such a term reads what the reader changes: then the reader's value is the
+   wall term's input, and the wall term follows it (an EOS's pressure, then the walls' density
+   from their extrapolated pressure). Sums over a wall particle's fluid neighbours (``wall_fluid``
+   and ``mirror_fluid`` pairs) read the fluid's values and are not held back by wall terms.
+
+Pair terms read v as well (``vij``). A term with ``triggered_by`` joins the scheme only where
+another term changes one of those fields on the walls, and runs after it. Terms the data flow
+leaves unordered keep their families' rank (``Family.rank``), the slot's place and the term's
+order in its plugin: the order in which contributions to one sum are added is part of a
+floating-point result, so it is fixed. A cycle (a term that must come both before and after
+another) is a config error naming the terms.
+
+The ordered terms then form the fewest passes their data flow allows: a neighbour pass walks one
+neighbour list and cannot read a field it sums (neighbours' new values exist only once it is
+done); consecutive particle terms share one loop over particles. Every ``force`` term (and a
+kernel correction's ``gradient`` term) runs in the one force pass that ends the evaluation, in
+rank order. ``periodic`` terms are planned the same way into passes of their own.
+"""
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
+
+from .errors import ConfigError
+from .plugin import Plugin, Term
+from .registry import get_registry
+
+PAIR_READS = ("v",)
+"""Fields every pair term reads besides its declared ones: the relative velocity vij."""
+WALL_SUMS = ("wall_fluid", "mirror_fluid")
+
+
+@dataclass
+class BoundTerm:
+    """A term as the generated module calls it: the slot it comes from and where it runs."""
+
+    slot: str
+    """The key of the chosen plugin in the scheme (a family's key, ``<key>.<k>`` for entry k of a
+    family of cardinality ``many``)."""
+    alias: str
+    term: Term
+    material: int | None = None
+    """For a slot filled per material (the EOS, the energy equation), the material whose member
+    this term is: it runs with ``params_<slot>_k``, its member's tuple (``unpacking``)."""
+    gate: tuple[int, ...] = ()
+    """The materials whose particles i the term runs for (behind ``if material[i] == k or ...``);
+    empty: every particle's."""
+    clock: tuple[int, ...] = ()
+    """Where the step size and the time this member takes sit in the slot's tuple (after the
+    members' tuples), to be appended to its own."""
+    rank: tuple[int, ...] = ()
+    """The tie order: family rank, slot, member, term."""
+
+    @property
+    def name(self) -> str:
+        """The slot as a Python name (the generated module's ``params_<name>``)."""
+        return slot_name(self.slot)
+
+    @property
+    def params(self) -> str:
+        return f"params_{self.name}" + (f"_{self.material}" if self.material is not None else "")
+
+    @property
+    def unpacking(self) -> str:
+        """The line, before the particle loop, that takes this member's tuple out of the slot's
+        (numba's parallel loops take flat tuples of floats only)."""
+        if self.material is None:
+            return ""
+        clock = "".join(f" + (params_{self.name}[{k}],)" for k in self.clock)
+        return f"{self.params} = params_{self.name}[{self.material}]{clock}"
+
+    @property
+    def on_walls(self) -> bool:
+        """Whether the term sets its fields for the wall particles only."""
+        return self.term.particles == "wall" or self.term.pairs in WALL_SUMS
+
+    @property
+    def reads(self) -> set[str]:
+        pair = self.term.stage in ("sum", "force", "gradient")
+        return {*self.term.reads, *(PAIR_READS if pair else ())}
+
+    def describe(self) -> str:
+        """One line of the generated module's plan: where the term comes from and its data flow."""
+        func = self.term.python_function
+        term = self.term
+        if term.stage in ("force", "body"):
+            effect = f"adds to {term.target}" + (f" (the rate of {term.rate_of})" if term.rate_of else "")
+        elif term.stage == "gradient":
+            effect = "corrects grad W"
+        else:
+            effect = ("sums " if term.stage == "sum" else "writes ") + ", ".join(term.writes or (term.target,))
+        where = " (walls)" if self.on_walls else ""
+        return f"{self.slot}: {func.__module__}.{func.__name__}{where}: reads {', '.join(term.reads) or '-'}; {effect}"
+
+
+@dataclass
+class PassPlan:
+    """One compiled pass: a neighbour loop (``sum``, ``force``) or a loop over particles."""
+
+    name: str
+    """Name of the generated function."""
+    kind: str
+    terms: list[BoundTerm]
+    targets: list[str] = field(default_factory=list)
+    """Fields a sum pass writes (through scratch arrays, after the pass) or rates a force pass fills."""
+    neighbours: str = "particles"
+    """The neighbour list a sum pass walks: ``"particles"`` (the Verlet list) or ``"mirrors"`` (the
+    fluid near each wall particle's mirror point, for ``mirror_fluid`` terms)."""
+
+
+def slot_name(slot: str) -> str:
+    return slot.replace(".", "_")
+
+
+def slots_in_rank_order(plugins: Mapping[str, Plugin]) -> list[str]:
+    """The scheme's slots, by their families' rank (then as the config lists them)."""
+    families = get_registry().families
+    order = {slot: k for k, slot in enumerate(plugins)}
+
+    def rank(slot: str) -> tuple[int, int]:
+        family = families.get(plugins[slot].family)
+        return (family.rank if family is not None else 1000, order[slot])
+
+    return sorted(plugins, key=rank)
+
+
+def bind_terms(plugins: Mapping[str, Plugin]) -> list[BoundTerm]:
+    """Every chosen plugin's terms, bound to their slot, in rank order; a slot filled per material
+    gives each member's terms, behind its material's gate."""
+    bound: list[BoundTerm] = []
+    for s, slot in enumerate(slots_in_rank_order(plugins)):
+        plugin = plugins[slot]
+        family_rank = get_registry().families[plugin.family].rank if plugin.family in get_registry().families else 1000
+        for k, term, material in _member_terms(plugin):
+            prefix = slot_name(slot) if material is None else f"{slot_name(slot)}_m{material}"
+            bound.append(BoundTerm(slot, f"{prefix}_{k}_{term.python_function.__name__}", term, material,
+                                   gate=() if material is None else (material,), clock=_member_clock(plugin, material),
+                                   rank=(family_rank, s, material or 0, k)))
+    bound = _triggered(bound)
+    gates = _rate_gates(plugins)
+    return [replace(bt, gate=gates.get(bt.term.target, ())) if not bt.gate else bt for bt in bound]
+
+
+def _triggered(bound: list[BoundTerm]) -> list[BoundTerm]:
+    """The terms without ``triggered_by``, and those with it whose fields another term changes on the walls."""
+    wall_changes = [(bt, bt.term.changes) for bt in bound if bt.on_walls and not bt.term.triggered_by]
+    return [bt for bt in bound if not bt.term.triggered_by
+            or any(set(bt.term.triggered_by) & changes for _, changes in wall_changes)]
+
+
+def _member_terms(plugin: Plugin) -> list[tuple[int, Term, int | None]]:
+    """(index, term, material) of a plugin's terms: a slot filled per material gives each
+    member's terms with its material index, any other plugin its own with None."""
+    members = plugin.members
+    if len(members) == 1:
+        return [(k, term, None) for k, term in enumerate(plugin.terms())]
+    return [(k, term, m) for m, member in enumerate(members) for k, term in enumerate(member.terms())]
+
+
+def _rate_gates(plugins: Mapping[str, Plugin]) -> dict[str, tuple[int, ...]]:
+    """Rate target -> the materials that evolve its field, where a slot filled per material
+    evolves it in some materials only (the energy equation): every term on that rate, whichever
+    plugin brings it (viscous heating, heat conduction), runs for those materials' particles only."""
+    gates = {}
+    for plugin in plugins.values():
+        members = plugin.members
+        rates = {term.rate_of: term.target for member in members for term in member.terms() if term.rate_of}
+        for evolved, target in rates.items():
+            evolving = tuple(m for m, member in enumerate(members) if any(t.rate_of == evolved for t in member.terms()))
+            if len(evolving) < len(members):
+                gates[target] = evolving
+    return gates
+
+
+def _member_clock(plugin: Plugin, material: int | None) -> tuple[int, ...]:
+    """Indices of the step size and time (those member ``material`` takes) in the tuple of a
+    slot of several members: the Evaluator appends them after the members' own tuples."""
+    if material is None:
+        return ()
+    members = plugin.members
+    member = members[material]
+    stepped = any(m.uses_time_step for m in members)
+    return ((len(members),) if member.uses_time_step else ()) + \
+        ((len(members) + int(stepped),) if member.uses_time else ())
+
+
+def _edges(terms: list[BoundTerm]) -> dict[int, set[int]]:
+    """Term index -> the indices of the terms that must run before it (the rules of the module
+    docstring)."""
+    before: dict[int, set[int]] = {k: set() for k in range(len(terms))}
+    weak: list[tuple[int, int]] = []
+    fields = set().union(*(bt.reads | bt.term.changes for bt in terms)) if terms else set()
+    for f in sorted(fields):
+        changers = [k for k, bt in enumerate(terms) if f in bt.term.changes]
+        readers = [k for k, bt in enumerate(terms) if f in bt.reads and f not in bt.term.changes]
+
+        def order(k: int, f: str = f) -> tuple[bool, bool]:
+            return (terms[k].on_walls, f in terms[k].reads)
+
+        for a in changers:
+            for b in changers:
+                if order(a) < order(b):
+                    before[b].add(a)
+            if terms[a].term.triggered_by and f in terms[a].term.triggered_by:
+                before[a] |= {b for b in changers if b != a and terms[b].on_walls and not terms[b].term.triggered_by}
+        for r in readers:
+            for c in changers:
+                if not terms[c].on_walls:
+                    before[r].add(c)
+                elif terms[r].term.pairs not in WALL_SUMS:
+                    weak.append((c, r))
+    for c, r in weak:
+        if not _reaches(before, c, r):  # r runs before c already: the wall term refines r's output
+            before[r].add(c)
+    return before
+
+
+def _reaches(before: dict[int, set[int]], start: int, goal: int) -> bool:
+    """Whether ``goal`` must run before ``start`` (a path of 'before' relations from start to goal)."""
+    seen, stack = set(), [start]
+    while stack:
+        k = stack.pop()
+        if k == goal:
+            return True
+        if k not in seen:
+            seen.add(k)
+            stack.extend(before[k])
+    return False
+
+
+def order_terms(terms: list[BoundTerm]) -> list[BoundTerm]:
+    """The sum and particle terms in an order their data flow allows: of the terms whose inputs
+    are ready, one that can join the pass being built comes first (fewer passes), then the lowest rank."""
+    before = _edges(terms)
+    done: list[int] = []
+    left = set(range(len(terms)))
+    while left:
+        ready = [k for k in left if not (before[k] & left)]
+        if not ready:
+            raise ConfigError("the chosen plugins' terms need each other's results in a cycle: "
+                              + ", ".join(sorted(terms[k].describe() for k in left)))
+        last = terms[done[-1]] if done else None
+        pick = min(ready, key=lambda k: (not _joins(last, terms[k], [terms[d] for d in done]), terms[k].rank))
+        done.append(pick)
+        left.remove(pick)
+    return [terms[k] for k in done]
+
+
+def _joins(last: BoundTerm | None, bt: BoundTerm, done: list[BoundTerm]) -> bool:
+    """Whether ``bt`` could run in the pass the last placed term is in."""
+    if last is None or last.term.stage != bt.term.stage or _neighbours(last) != _neighbours(bt):
+        return False
+    if bt.term.stage != "sum":
+        return True
+    current = _current_pass(done)
+    return not (bt.reads & {t.term.target for t in current})
+
+
+def _current_pass(done: list[BoundTerm]) -> list[BoundTerm]:
+    """The terms of the pass the last placed term is in."""
+    plans = group_passes(done)
+    return plans[-1].terms if plans else []
+
+
+def _neighbours(bt: BoundTerm) -> str:
+    return "mirrors" if bt.term.pairs == "mirror_fluid" else "particles"
+
+
+def group_passes(terms: list[BoundTerm], prefix: str = "") -> list[PassPlan]:
+    """Group ordered sum and particle terms into the fewest passes: a term joins the pass before
+    it when that pass is of its kind and walks the same neighbour list, except a sum term reading a
+    field the pass sums, which starts a new neighbour pass. Particle terms run in order for each
+    particle, so a later one sees what an earlier one wrote."""
+    passes: list[PassPlan] = []
+    for bt in terms:
+        stage = bt.term.stage
+        last = passes[-1] if passes else None
+        if (last is None or last.kind != stage or last.neighbours != _neighbours(bt)
+                or (stage == "sum" and bt.reads & set(last.targets))):
+            last = PassPlan(f"{prefix}pass_{len(passes) + 1}_{stage}", stage, [], neighbours=_neighbours(bt))
+            passes.append(last)
+        last.terms.append(bt)
+        if stage == "sum" and bt.term.target not in last.targets:
+            last.targets.append(bt.term.target)
+    return passes
+
+
+def plan(terms: list[BoundTerm]) -> tuple[list[PassPlan], dict[str, list[PassPlan]]]:
+    """The evaluation's passes (ending with the force pass) and each slot's periodic passes."""
+    evaluation = [bt for bt in terms if bt.term.schedule == "evaluation"]
+    force = [bt for bt in evaluation if bt.term.stage in ("force", "gradient", "body")]
+    if sum(bt.term.stage == "gradient" for bt in force) > 1:
+        raise ValueError("more than one plugin corrects the kernel gradient")
+    passes = group_passes(order_terms([bt for bt in evaluation if bt.term.stage in ("sum", "particle")]))
+    # the force pass's targets: every rate it fills besides dv (the vector dx included)
+    targets = sorted({bt.term.target for bt in force if bt.term.target not in ("", "dv")})
+    passes.append(PassPlan("force_pass", "force", sorted(force, key=lambda bt: bt.rank), targets))
+    periodic: dict[str, list[BoundTerm]] = {}
+    for bt in terms:
+        if bt.term.schedule == "periodic":
+            periodic.setdefault(bt.slot, []).append(bt)
+    return passes, {slot: group_passes(order_terms(bts), f"{slot_name(slot)}_") for slot, bts in periodic.items()}
