@@ -297,17 +297,24 @@ def _scaffold_families() -> list[str]:
 
 @main.command("new-plugin")
 @click.argument("name")
-@click.option("--family", required=True, type=click.Choice(_scaffold_families()), help="the plugin's family")
+@click.option("--family", type=click.Choice(_scaffold_families()), help="the family of the plugin")
+@click.option("--new-family", metavar="KEY", help="declare a new family KEY (cardinality many) with NAME its first plugin")
 @click.option("-o", "--outdir", type=click.Path(file_okay=False, path_type=Path), default=Path("."),
               show_default=True, help="parent folder of the package folder NAME")
 @_reported
-def new_plugin(name: str, family: str, outdir: Path) -> None:
-    """Write a ready plugin package NAME/: pyproject.toml with the entry point, the plugin module,
-    a test running the family's shared checks (sphfw.sdk.testing), a README and an example config."""
+def new_plugin(name: str, family: str | None, new_family: str | None, outdir: Path) -> None:
+    """Write a ready plugin package NAME/: pyproject.toml with the entry points, the plugin module
+    (and with --new-family the family's declaration), tests that pass as written (the family's
+    shared checks, sphfw.sdk.testing), a README and an example config."""
     from .scaffold import new_plugin as write_package
 
-    folder, files = write_package(family, name, outdir)
+    if (family is None) == (new_family is None):
+        raise click.UsageError("give one of --family (a plugin of an existing family) and --new-family KEY")
+    chosen = family or new_family
+    assert chosen is not None
+    folder, files = write_package(chosen, name, outdir, new_family=new_family is not None)
     for path in files:
         click.echo(folder / path)
-    click.echo(f"sphfw new-plugin: wrote the {family} plugin {name!r} in {folder}; next: pip install -e {folder}, "
+    what = f"the family {chosen!r} and its plugin {name!r}" if new_family else f"the {chosen} plugin {name!r}"
+    click.echo(f"sphfw new-plugin: wrote {what} in {folder}; next: pip install -e {folder}, "
                f"python -m pytest {folder / 'tests'}, sphfw run {folder / (name + '.yaml')}", err=True)

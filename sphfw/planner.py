@@ -9,20 +9,23 @@ family a term comes from. For each field F:
    particles only (a wall treatment overwrites the walls' pressure the equation of state gave
    every particle), and, within each of the two, a term that sets F without reading it comes
    before one that adjusts it (reads and writes it: a floor, a normalisation);
-2. a term that reads F and does not change it comes after every term that changes F for every
-   particle;
-3. it also comes after the terms that change F for the walls only (it sees the walls' final
-   values), unless such a term reads what the reader changes: then the reader's value is the
-   wall term's input, and the wall term follows it (an EOS's pressure, then the walls' density
-   from their extrapolated pressure). Sums over a wall particle's fluid neighbours (``wall_fluid``
-   and ``mirror_fluid`` pairs) read the fluid's values and are not held back by wall terms.
+2. a term that reads F and does not change it comes after the term that sets F for every
+   particle (a summation density before the EOS);
+3. it also comes after the terms that adjust F or change it for the walls only (it sees F's final
+   values), unless rules 1 and 2 put such a term after the reader: then the reader's value is
+   that term's input (a Shepard sum of the summed density, then the density normalised by it;
+   an EOS's pressure, then the walls' density from their extrapolated pressure). Sums over a wall
+   particle's fluid neighbours (``wall_fluid`` and ``mirror_fluid`` pairs) read the fluid's values
+   and are not held back by wall terms.
 
 Pair terms read v as well (``vij``). A term with ``triggered_by`` joins the scheme only where
 another term changes one of those fields on the walls, and runs after it. Terms the data flow
 leaves unordered keep their families' rank (``Family.rank``), the slot's place and the term's
 order in its plugin: the order in which contributions to one sum are added is part of a
-floating-point result, so it is fixed. A cycle (a term that must come both before and after
-another) is a config error naming the terms.
+floating-point result, so it is fixed. Where two terms of rule 3 each read what the other
+changes (a smoothing length from the density, a wall density from the smoothing length), the
+lower-ranked one goes first. A cycle (two terms each setting what the other reads, with nothing
+to order them) is a config error naming the terms.
 
 The ordered terms then form the fewest passes their data flow allows: a neighbour pass walks one
 neighbour list and cannot read a field it sums (neighbours' new values exist only once it is
@@ -39,8 +42,9 @@ from .errors import ConfigError
 from .plugin import Plugin, Term
 from .registry import get_registry
 
-PAIR_READS = ("v",)
-"""Fields every pair term reads besides its declared ones: the relative velocity vij."""
+PAIR_READS = ("v", "h")
+"""Fields every pair term reads besides its declared ones: the relative velocity vij, and h through
+the kernel W(r, h)."""
 WALL_SUMS = ("wall_fluid", "mirror_fluid")
 
 
@@ -200,9 +204,15 @@ def _member_clock(plugin: Plugin, material: int | None) -> tuple[int, ...]:
 
 def _edges(terms: list[BoundTerm]) -> dict[int, set[int]]:
     """Term index -> the indices of the terms that must run before it (the rules of the module
-    docstring)."""
+    docstring). The order among the changers of a field, and a reader after the term that sets
+    the field for every particle, are firm. Where that term reads what the reader sets, each needs
+    the other: such a pair is a cycle unless firm relations order it. A reader after a term that
+    adjusts the field or sets it for the walls only holds unless the relations already put that
+    term after the reader (its input, then), or two such relations contradict each other: the
+    lower-ranked term goes first then."""
     before: dict[int, set[int]] = {k: set() for k in range(len(terms))}
-    weak: list[tuple[int, int]] = []
+    mutual: list[tuple[int, int]] = []
+    soft: list[tuple[int, int]] = []
     fields = set().union(*(bt.reads | bt.term.changes for bt in terms)) if terms else set()
     for f in sorted(fields):
         changers = [k for k, bt in enumerate(terms) if f in bt.term.changes]
@@ -215,18 +225,40 @@ def _edges(terms: list[BoundTerm]) -> dict[int, set[int]]:
             for b in changers:
                 if order(a) < order(b):
                     before[b].add(a)
-            if terms[a].term.triggered_by and f in terms[a].term.triggered_by:
+            if f in terms[a].term.triggered_by:
                 before[a] |= {b for b in changers if b != a and terms[b].on_walls and not terms[b].term.triggered_by}
         for r in readers:
             for c in changers:
-                if not terms[c].on_walls:
+                if terms[c].on_walls and terms[r].term.pairs in WALL_SUMS:
+                    continue  # a sum over a wall's fluid neighbours reads the fluid's values
+                if terms[c].on_walls or f in terms[c].reads:
+                    soft.append((c, r))
+                elif terms[c].reads & _produces(terms[r]):
+                    mutual.append((c, r))
+                else:
                     before[r].add(c)
-                elif terms[r].term.pairs not in WALL_SUMS:
-                    weak.append((c, r))
-    for c, r in weak:
-        if not _reaches(before, c, r):  # r runs before c already: the wall term refines r's output
+    firm = {k: set(v) for k, v in before.items()}
+
+    def forward_first(edge: tuple[int, int]) -> tuple[bool, tuple[int, ...], tuple[int, ...]]:
+        c, r = edge
+        return (terms[c].rank > terms[r].rank, terms[r].rank, terms[c].rank)
+
+    for c, r in sorted(mutual, key=forward_first):
+        if _reaches(firm, c, r):
+            continue
+        if _reaches(before, c, r):  # each sets what the other reads, and nothing says which goes first
+            raise ConfigError("the chosen plugins' terms need each other's results in a cycle: "
+                              f"{terms[c].describe()}, and {terms[r].describe()}")
+        before[r].add(c)
+    for c, r in sorted(soft, key=forward_first):
+        if not _reaches(before, c, r):  # else r's value is c's input, or the ranks chose between the two
             before[r].add(c)
     return before
+
+
+def _produces(bt: BoundTerm) -> set[str]:
+    """The fields a term sets without reading them."""
+    return bt.term.changes - bt.reads
 
 
 def _reaches(before: dict[int, set[int]], start: int, goal: int) -> bool:

@@ -32,6 +32,16 @@ SCAFFOLDS: dict[str, dict[str, str]] = {
 }
 """Per family: each file written (its path in the package, ``{name}`` the plugin's name) and
 the template of ``sphfw/templates/<family>/`` it comes from."""
+NEW_FAMILY: dict[str, str] = {
+    "pyproject.toml": "pyproject.toml.tmpl",
+    "README.md": "README.md.tmpl",
+    "src/{name}/__init__.py": "__init__.py.tmpl",
+    "src/{name}/family.py": "family.py.tmpl",
+    "src/{name}/{name}.py": "plugin.py.tmpl",
+    "tests/test_{name}.py": "test_plugin.py.tmpl",
+    "{name}.yaml": "config.yaml.tmpl",
+}
+"""The package of a new family and its first plugin (``sphfw/templates/new_family/``)."""
 SCAFFOLD_FAMILIES: tuple[str, ...] = tuple(SCAFFOLDS)
 NAME_PATTERN = re.compile(r"[a-z][a-z0-9_]*")
 
@@ -55,9 +65,23 @@ def render(family: str, name: str) -> dict[str, str]:
     if family not in SCAFFOLDS:
         raise ConfigError(f"new-plugin: no template for family {family!r}; families: {', '.join(SCAFFOLD_FAMILIES)}")
     values = {"name": name, "distribution": name.replace("_", "-"), "class_name": class_name(name)}
-    folder = resources.files("sphfw") / "templates" / family
+    return _filled(family, SCAFFOLDS[family], name, values)
+
+
+def render_new_family(family: str, name: str) -> dict[str, str]:
+    """The files of a package declaring the new family ``family`` with its first plugin ``name``."""
+    check_name(name)
+    if not NAME_PATTERN.fullmatch(family) or keyword.iskeyword(family):
+        raise ConfigError(f"family name {family!r}: use a lower-case Python identifier, e.g. body_forces")
+    values = {"name": name, "distribution": name.replace("_", "-"), "class_name": class_name(name), "family": family,
+              "family_class": class_name(family) + "Plugin", "family_constant": family.upper()}
+    return _filled("new_family", NEW_FAMILY, name, values)
+
+
+def _filled(folder_name: str, files: dict[str, str], name: str, values: dict[str, str]) -> dict[str, str]:
+    folder = resources.files("sphfw") / "templates" / folder_name
     return {path.format(name=name): string.Template((folder / template).read_text(encoding="utf-8")).substitute(values)
-            for path, template in SCAFFOLDS[family].items()}
+            for path, template in files.items()}
 
 
 def check_available(family: str, name: str) -> None:
@@ -76,13 +100,19 @@ def check_available(family: str, name: str) -> None:
                           f"from {', '.join(r.package for r in registered)}; choose another name")
 
 
-def new_plugin(family: str, name: str, parent: Path) -> tuple[Path, list[str]]:
+def new_plugin(family: str, name: str, parent: Path, new_family: bool = False) -> tuple[Path, list[str]]:
     """Write the package of plugin ``name`` into ``parent/name`` (parent made if missing);
-    return the folder and the files written. Refuses an existing folder and a clashing name."""
-    files = render(family, name)
+    return the folder and the files written. ``new_family``: the package declares ``family``,
+    which must not exist yet, and its first plugin. Refuses an existing folder and a clashing name."""
+    files = render_new_family(family, name) if new_family else render(family, name)
     target = parent / name
     if target.exists():
         raise ConfigError(f"{target} exists already; new-plugin writes a new folder (remove it or choose -o)")
+    if new_family:
+        from .registry import get_registry
+
+        if family in get_registry().families:
+            raise ConfigError(f"family {family!r} is declared already; choose another name, or write a plugin of it")
     check_available(family, name)
     try:
         target.mkdir(parents=True)

@@ -108,3 +108,34 @@ def test_a_family_without_a_template_is_a_usage_error(tmp_path: Path) -> None:
 def test_the_example_package_is_the_scaffold_output_for_its_name() -> None:
     # regenerate with `rm -rf plugins/sphfw_example_kernel && sphfw new-plugin --family kernel sphfw_example_kernel -o plugins`
     assert files_in(PACKAGE) == render("kernel", PACKAGE.name)
+
+
+def test_a_new_family_package_declares_it_passes_its_tests_and_lists_it(tmp_path: Path) -> None:
+    """``--new-family KEY NAME``: a package declaring family KEY and its plugin NAME, whose own
+    tests (the entry points, and a block accelerated by the plugin against v = a t) pass once it
+    is installed, with nothing under sphfw/ changed for the family."""
+    proc = subprocess.run([sys.executable, "-m", "sphfw", "new-plugin", "--new-family", "drift_forces", "steady_push"],
+                          cwd=tmp_path, capture_output=True, text=True, check=False)
+    assert proc.returncode == 0, proc.stderr
+    package = tmp_path / "steady_push"
+    project = tomllib.loads((package / "pyproject.toml").read_text())["project"]["entry-points"]
+    assert project["sphfw.families"] == {"drift_forces": "steady_push.family:DRIFT_FORCES"}
+    assert project["sphfw.drift_forces"] == {"steady_push": "steady_push.steady_push:SteadyPush"}
+    site = install(package, tmp_path / "site")
+    own = package_tests(package, site)
+    assert own.returncode == 0 and "2 passed" in own.stdout, own.stdout + own.stderr
+    listing = sphfw(site, "plugins")
+    assert "drift_forces: accelerations added to the momentum equation (any number) (a list: any number of them)" \
+        in listing.stdout.splitlines()
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["--new-family", "kernel", "my_thing"], "family 'kernel' is declared already"),
+    (["--new-family", "Bad-Key", "my_thing"], "family name 'Bad-Key'"),
+    (["--family", "kernel", "--new-family", "extra", "my_thing"], "give one of --family"),
+    (["my_thing"], "give one of --family"),
+])
+def test_a_new_family_needs_a_free_key_and_one_choice(args: list[str], message: str, tmp_path: Path) -> None:
+    result = CliRunner().invoke(main, ["new-plugin", *args, "-o", str(tmp_path)])
+    assert result.exit_code == 2 and message in result.stderr, result.stderr
+    assert not any(tmp_path.iterdir())

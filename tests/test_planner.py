@@ -81,7 +81,7 @@ def test_independent_sums_share_one_neighbour_pass() -> None:
 def test_a_cycle_is_a_config_error_naming_the_terms() -> None:
     one = bound("one", Term(stage="particle", func=sets, reads=("b",), writes=("a",)), 0)
     two = bound("two", Term(stage="particle", func=uses, reads=("a",), writes=("b",)), 1)
-    with pytest.raises(ConfigError, match=r"in a cycle: one: .*sets: reads b; writes a, two: .*uses: reads a; writes b"):
+    with pytest.raises(ConfigError, match=r"in a cycle: (one|two): .*, and (one|two): "):
         plan([one, two])
 
 

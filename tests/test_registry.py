@@ -178,12 +178,13 @@ def test_plugins_import_nothing_of_sphfw_but_its_sdk() -> None:
 
 
 def test_builtin_plugin_folders_are_named_after_their_family() -> None:
-    """One rule for the layout: the plugins of family F live in ``sphfw_std/F/``."""
+    """One rule for the layout: the plugins of family F live in ``sphfw_std/F/`` (and the family
+    declarations, group ``sphfw.families``, in ``sphfw_std/families.py``)."""
     import tomllib
 
     groups = tomllib.loads((REPO / "pyproject.toml").read_text())["project"]["entry-points"]
     misplaced = [f"{group}: {value}" for group, entries in groups.items() for value in entries.values()
-                 if value.startswith("sphfw_std.") and value.split(".")[1] != group.removeprefix("sphfw.")]
+                 if value.startswith("sphfw_std.") and value.split(":")[0].split(".")[1] != group.removeprefix("sphfw.")]
     assert not misplaced
 
 

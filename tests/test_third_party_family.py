@@ -66,7 +66,7 @@ def test_a_single_entry_is_a_list_of_one_and_errors_name_the_entry(site: Path, t
     one = sphfw(site, "validate", str(write(tmp_path, falling_block({"name": "linear_drag", "coefficient": 1.0}))))
     assert one.returncode == 0, one.stderr
     assert yaml.safe_load(one.stdout)["physics"]["extra_forces"] == [{"name": "linear_drag", "coefficient": 1.0}]
-    bad = sphfw(site, "validate", str(write(tmp_path, falling_block(["linear_drag", {"name": "constant_force"}]))))
+    bad = sphfw(site, "validate", str(write(tmp_path, falling_block([{"name": "linear_drag", "coefficient": 1.0}, {"name": "constant_force"}]))))
     assert bad.returncode == 2 and "physics.extra_forces.1.acceleration" in bad.stderr, bad.stderr
     assert "Traceback" not in bad.stderr
 
@@ -75,9 +75,10 @@ def test_a_block_falling_under_a_constant_force_and_a_drag_follows_the_analytic_
                                                                                            tmp_path: Path) -> None:
     """dv/dt = -a - k v from rest: v(t) = -(a / k)(1 - exp(-k t)), terminal speed a / k.
 
-    Tolerance 1e-3 m/s (0.2 % of the terminal speed): the symplectic scheme's error on this
-    linear ODE is O((k dt)^2) ~ 1e-4 relative at dt ~ 1.6e-3 s; a block missing either force is
-    off by 0.1 m/s or more at t = 0.25 s (a alone: 0.5 against 0.32 m/s; k alone: 0)."""
+    Tolerance 1e-5 m/s: the symplectic scheme's global error on this linear ODE is about
+    (k dt)^2 / 12 |v| ~ 2e-6 m/s at the run's dt ~ 1.6e-3 s (1.3e-6 m/s measured); a block missing
+    either force is off by 0.1 m/s or more at t = 0.25 s (a alone: 0.5 against 0.32 m/s; k alone: 0).
+    Every particle gets the same acceleration, so the block falls as one body."""
     forces = [{"name": "constant_force", "acceleration": [0.0, -ACCELERATION]},
               {"name": "linear_drag", "coefficient": DRAG}]
     out = tmp_path / "run"
@@ -90,5 +91,5 @@ def test_a_block_falling_under_a_constant_force_and_a_drag_follows_the_analytic_
     assert np.ptp(snapshots["v"].values[-1, fluid, 1]) < 1e-6  # the block falls as one body
     expected = -(ACCELERATION / DRAG) * (1.0 - np.exp(-DRAG * times))
     assert times[-1] == pytest.approx(1.0) and len(times) == 5  # t = 0, 0.25, ..., 1
-    np.testing.assert_allclose(speeds, expected, atol=1e-3)
-    assert abs(speeds[-1]) == pytest.approx(ACCELERATION / DRAG * (1 - math.exp(-DRAG)), abs=1e-3)
+    np.testing.assert_allclose(speeds, expected, rtol=0, atol=1e-5)
+    assert abs(speeds[-1]) == pytest.approx(ACCELERATION / DRAG * (1 - math.exp(-DRAG)), abs=1e-5)
