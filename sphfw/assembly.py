@@ -18,6 +18,10 @@ numba's cache and compiles nothing. Numbers a user may vary
 (c0, alpha, h, ...) reach the passes as run-time tuples, so changing them never recompiles.
 The generated file is meant to be read: ``sphfw run`` logs its path, and its docstring lists
 the plan, each term with the plugin module it comes from and the fields it reads and changes.
+
+One module because it is the writer of one generated module: each function writes one part of a
+pass (the pair loop, the kernel, the guards, the accumulators) from the same loop shape, and the
+parts only make sense together; the planning is ``sphfw.planner``'s.
 """
 from __future__ import annotations
 

@@ -243,7 +243,9 @@ def plugin_from_section(registry: Registry, family: str, section: Any, source: s
     """A plugin from its config section (a name, or a mapping of ``name`` and parameters), with
     key-path errors; ``default`` names the plugin of an omitted section or name."""
     path = ".".join(str(k) for k in key)
-    if section is None and default is not None:
+    if section is None and default is None:
+        raise ConfigError(f"{source}: {path}: required (the {family} family has no default)")
+    if section is None:
         section = {"name": default}
     elif isinstance(section, str):
         section = {"name": section}
@@ -261,13 +263,13 @@ def plugin_from_section(registry: Registry, family: str, section: Any, source: s
     return info.cls(params), {"name": info.name, **params.model_dump(mode="json")}
 
 
-def _family_sections(family: Family, section: Any, source: str) -> list[tuple[tuple[str | int, ...], Any]]:
+def _family_sections(family: Family, section: Any) -> list[tuple[tuple[str | int, ...], Any]]:
     """(key path, section) of each plugin a config chooses for a family: one for a family of
     cardinality ``one``, each list entry for ``many`` (a single name or mapping is a list of one,
     the spelling of a family before it became ``many``; left out: the family's default list)."""
     key: tuple[str | int, ...] = ("physics", family.key)
     if family.cardinality == "one":
-        return [(key, section if section is not None else family.default)]
+        return [(key, section)]
     if section is None:
         section = list(family.default or ())
     elif not isinstance(section, list):
@@ -285,9 +287,10 @@ def _scheme_plugins(registry: Registry, top: TopLevel, source: str,
     paths: dict[str, tuple[str, str]] = {}
     for family in registry.scheme_families.values():
         resolved = []
-        for key, section in _family_sections(family, top.physics.get(family.key), source):
+        for key, section in _family_sections(family, top.physics.get(family.key)):
+            default = family.default if family.cardinality == "one" else None  # a section without a name
             plugin, resolved_section = plugin_from_section(registry, family.key, section, source, key,
-                                                           allow_import=allow_import)
+                                                           default, allow_import)  # type: ignore[arg-type]
             if family.combine is not None and top.scene.materials:
                 plugin = _per_material(registry, family, plugin, top, source, allow_import)
             slot = ".".join(map(str, key[1:]))
