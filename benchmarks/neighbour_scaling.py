@@ -73,11 +73,12 @@ def measure(dim: int, n: float, repeats: int) -> dict[str, float]:
 
     nl = ev.neighbour_list(f)
     r = sim.state.rates
-    args = ev.pass_arguments(f)["particles"]
+    force_plan = ev.scheme.source.passes[-1]
+    args = ev.inputs(force_plan, ev.pass_arguments(f))
     outputs = [r["dv"], *(r[t] for t in ev.scheme.source.force_targets), r["nn"], r["rmin"]]
 
     def force() -> None:
-        ev.scheme.module.force_pass(*args, ev.gravity, *outputs)
+        ev.scheme.module.force_pass(*args, *outputs)
 
     row = {"n": sim.state.n, "neighbours": float(np.diff(nl.start).mean()),
            "search": median_time(search(cell_list_neighbours), repeats),

@@ -54,12 +54,12 @@ def main() -> None:
     for plan in passes:
         compiled = getattr(ev.scheme.module, plan.name)
         outputs = [ev.scratch[t] for t in plan.targets]
-        ms = median_ms(lambda: compiled(*arguments[plan.neighbours], *outputs), args.repeats)
+        ms = median_ms(lambda: compiled(*ev.inputs(plan, arguments), *outputs), args.repeats)
         total += ms
         print(f"  {plan.name:<24} {ms:7.3f} ms  {', '.join(plan.targets)}")
     compiled = getattr(ev.scheme.module, force.name)
-    force_args = [ev.gravity, rates["dv"], *(rates[t] for t in force.targets), rates["nn"], rates["rmin"]]
-    ms = median_ms(lambda: compiled(*arguments["particles"], *force_args), args.repeats)
+    force_args = [rates["dv"], *(rates[t] for t in force.targets), rates["nn"], rates["rmin"]]
+    ms = median_ms(lambda: compiled(*ev.inputs(force, arguments), *force_args), args.repeats)
     print(f"  {force.name:<24} {ms:7.3f} ms  dv, {', '.join(force.targets)}")
     print(f"  {'all passes':<24} {total + ms:7.3f} ms")
 

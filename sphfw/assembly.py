@@ -30,6 +30,7 @@ import importlib.util
 import inspect
 import itertools
 import os
+import re
 import sys
 import textwrap
 from dataclasses import dataclass
@@ -403,10 +404,17 @@ def _walls_only(terms: list[BoundTerm]) -> bool:
     return all(bt.term.pairs in ("wall_fluid", "mirror_fluid") for bt in terms)
 
 
-def _signature(name: str, outputs: list[str], slots: list[str], extra: list[str], shape: LoopShape) -> str:
-    args = [*shape.fields, *NEIGHBOUR_ARGS, "kernel_sigma", *(f"params_{slot_name(f)}" for f in slots), *extra, *outputs]
-    wrapped = textwrap.fill(", ".join(args), width=88, subsequent_indent="    ")
-    return f"@njit({pass_options(shape.parallel)})\ndef {name}(\n    {wrapped}\n):"
+def _function(plan: PassPlan, outputs: list[str], slots: list[str], extra: list[str], shape: LoopShape,
+              body: list[str]) -> str:
+    """The pass's source: a signature of the inputs its body uses (fields, neighbour list, the
+    slots' parameters, in the scheme's order; recorded in ``plan.inputs`` for the caller), then
+    the outputs it writes."""
+    text = "\n".join(body)
+    used = set(re.findall(r"[A-Za-z_][A-Za-z0-9_]*", text))
+    candidates = [*shape.fields, *NEIGHBOUR_ARGS, "kernel_sigma", *(f"params_{slot_name(f)}" for f in slots), *extra]
+    plan.inputs = [name for name in candidates if name in used]
+    wrapped = textwrap.fill(", ".join([*plan.inputs, *outputs]), width=88, subsequent_indent="    ")
+    return f"@njit({pass_options(shape.parallel)})\ndef {plan.name}(\n    {wrapped}\n):\n" + textwrap.indent(text, "    ")
 
 
 def _skip_inert(walls_in_sums: bool, outputs: list[str], walls_only: bool = False) -> list[str]:
@@ -439,8 +447,7 @@ def _sum_pass(plan: PassPlan, shape: LoopShape, slots: list[str]) -> str:
                                                   origin=MIRROR_FIELD if plan.neighbours == "mirrors" else "x")),
         *store,
     ]
-    outputs = [SCRATCH_PREFIX + t for t in plan.targets]
-    return _signature(plan.name, outputs, slots, [], shape) + "\n" + textwrap.indent("\n".join(body), "    ")
+    return _function(plan, [SCRATCH_PREFIX + t for t in plan.targets], slots, [], shape, body)
 
 
 def _uniform_h(shape: LoopShape) -> list[str]:
@@ -471,7 +478,7 @@ def _particle_pass(plan: PassPlan, shape: LoopShape, slots: list[str]) -> str:
         if bt.term.particles == "wall":
             lines = ["if kind[i] == BOUNDARY:"] + ["    " + line for line in lines]
         body += ["    " + line for line in lines]
-    return _signature(plan.name, [], slots, [], shape) + "\n" + textwrap.indent("\n".join(body), "    ")
+    return _function(plan, [], slots, [], shape, body)
 
 
 def _force_pass(plan: PassPlan, shape: LoopShape, slots: list[str]) -> str:
@@ -511,7 +518,7 @@ def _force_pass(plan: PassPlan, shape: LoopShape, slots: list[str]) -> str:
         "    nn[i] = acc_nn",
         "    rmin[i] = acc_rmin",
     ]
-    return _signature(plan.name, outputs, slots, ["gravity"], shape) + "\n" + textwrap.indent("\n".join(lines), "    ")
+    return _function(plan, outputs, slots, ["gravity"], shape, lines)
 
 
 def _body_lines(terms: list[BoundTerm], dim: int) -> list[str]:

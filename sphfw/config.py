@@ -180,6 +180,8 @@ def apply_overrides(data: dict[str, Any], overrides: list[str]) -> dict[str, Any
         node: Any = data
         for depth, part in enumerate(parts[:-1]):
             if isinstance(node, list) and part.isdigit() and int(part) < len(node):
+                if isinstance(node[int(part)], str) and parts[0] == "physics":  # an entry of a many family
+                    node[int(part)] = {"name": node[int(part)]}
                 node = node[int(part)]
                 continue
             if not isinstance(node, dict):

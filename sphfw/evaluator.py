@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 
 from .assembly import CompiledScheme, PassPlan
+from .planner import slot_name
 from .errors import InstabilityError
 from .neighbours import NeighbourList, build_neighbour_list, is_valid
 from .particles import BOUNDARY, FLUID, OUTSIDE, State
@@ -74,28 +75,40 @@ class Evaluator:
                 self.mirror_neighbours = NeighbourList(start, index, self.neighbours.x_built, radius, self.skin)
         return self.neighbours
 
-    def pass_arguments(self, fields: dict[str, np.ndarray]) -> dict[str, list[Any]]:
-        """The leading arguments of the compiled passes, for each neighbour list a pass may walk."""
+    def pass_arguments(self, fields: dict[str, np.ndarray]) -> dict[str, dict[str, Any]]:
+        """What the compiled passes take, by argument name (``PassPlan.inputs``), for each
+        neighbour list a pass may walk."""
         nl = self.neighbour_list(fields)
-        common: list[Any] = [fields[name] for name in self.scheme.source.fields]
-        params = list(self.params)
-        for k in self.stepped:
-            params[k] = params[k] + (self.time_step,)
-        for k in self.timed:
-            params[k] = params[k] + (self.time,)
+        values: dict[str, Any] = {name: fields[name] for name in self.scheme.source.fields}
+        values.update(period=self.period, kernel_sigma=self.kernel_sigma, gravity=self.gravity)
+        for k, (name, params) in enumerate(zip(self.parameter_names, self.params)):
+            values[name] = params + ((self.time_step,) if k in self.stepped else ()) + \
+                ((self.time,) if k in self.timed else ())
         lists = {"particles": nl, "mirrors": self.mirror_neighbours or nl}
-        return {kind: common + [lst.start, lst.index, self.period, self.kernel_sigma, *params] for kind, lst in lists.items()}
+        return {kind: {**values, "nbr_start": lst.start, "nbr_index": lst.index} for kind, lst in lists.items()}
 
-    def run_passes(self, passes: list[PassPlan], fields: dict[str, np.ndarray], arguments: dict[str, list[Any]]) -> None:
+    @property
+    def parameter_names(self) -> list[str]:
+        """The passes' name of each tuple of ``params``."""
+        return [f"params_{slot_name(slot)}" for slot in self.scheme.source.slots_with_terms]
+
+    @staticmethod
+    def inputs(plan: PassPlan, arguments: dict[str, dict[str, Any]]) -> list[Any]:
+        """The leading arguments of ``plan``'s compiled pass (before its outputs)."""
+        values = arguments[plan.neighbours]
+        return [values[name] for name in plan.inputs]
+
+    def run_passes(self, passes: list[PassPlan], fields: dict[str, np.ndarray],
+                   arguments: dict[str, dict[str, Any]]) -> None:
         """Call sum and particle passes in order; a sum pass's fields change once it is done."""
         for plan in passes:
             compiled = getattr(self.scheme.module, plan.name)
-            common = arguments[plan.neighbours]
+            inputs = self.inputs(plan, arguments)
             if plan.kind == "particle":
-                compiled(*common)
+                compiled(*inputs)
                 continue
             outputs = [self.scratch[t] for t in plan.targets]
-            compiled(*common, *outputs)
+            compiled(*inputs, *outputs)
             for target, new in zip(plan.targets, outputs):
                 np.copyto(fields[target], new)
 
@@ -105,7 +118,7 @@ class Evaluator:
         *passes, force = self.scheme.source.passes
         self.run_passes(passes, f, arguments)
         r = state.rates
-        getattr(self.scheme.module, force.name)(*arguments["particles"], self.gravity, r["dv"],
+        getattr(self.scheme.module, force.name)(*self.inputs(force, arguments), r["dv"],
                                                 *(r[t] for t in force.targets), r["nn"], r["rmin"])
 
     def run_periodic(self, state: State) -> None:

@@ -124,6 +124,9 @@ class PassPlan:
     neighbours: str = "particles"
     """The neighbour list a sum pass walks: ``"particles"`` (the Verlet list) or ``"mirrors"`` (the
     fluid near each wall particle's mirror point, for ``mirror_fluid`` terms)."""
+    inputs: list[str] = field(default_factory=list)
+    """The arguments the generated pass takes before its outputs: the particle fields, neighbour
+    list and run-time tuples its body uses (``params_<slot>``), set when its source is written."""
 
 
 def slot_name(slot: str) -> str:

@@ -14,6 +14,7 @@ import yaml
 from test_third_party import install, sphfw
 
 import sphfw as sphfw_api
+from sphfw.config import apply_overrides
 from sphfw.particles import FLUID
 
 PACKAGE = Path(__file__).resolve().parents[1] / "plugins" / "sphfw_example_forces"
@@ -93,3 +94,11 @@ def test_a_block_falling_under_a_constant_force_and_a_drag_follows_the_analytic_
     assert times[-1] == pytest.approx(1.0) and len(times) == 5  # t = 0, 0.25, ..., 1
     np.testing.assert_allclose(speeds, expected, rtol=0, atol=1e-5)
     assert abs(speeds[-1]) == pytest.approx(ACCELERATION / DRAG * (1 - math.exp(-DRAG)), abs=1e-5)
+
+
+def test_an_override_reaches_into_an_entry_given_by_name_alone() -> None:
+    """``--set physics.<many family>.<k>.<parameter>=...`` on an entry written as a bare name turns
+    it into its mapping, as for a family of cardinality one."""
+    data = {"physics": {"extra_forces": ["linear_drag", {"name": "constant_force", "acceleration": [0.0, 1.0]}]}}
+    assert apply_overrides(data, ["physics.extra_forces.0.coefficient=2.0"])["physics"]["extra_forces"] == [
+        {"name": "linear_drag", "coefficient": 2.0}, {"name": "constant_force", "acceleration": [0.0, 1.0]}]
