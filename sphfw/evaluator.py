@@ -8,10 +8,10 @@ from typing import Any
 import numpy as np
 
 from .assembly import CompiledScheme, PassPlan
-from .planner import slot_name
 from .errors import InstabilityError
 from .neighbours import NeighbourList, build_neighbour_list, is_valid
 from .particles import BOUNDARY, FLUID, OUTSIDE, State
+from .planner import slot_name
 from .plugin import MIRROR_FIELD, NeighbourSearchPlugin
 
 

@@ -11,8 +11,8 @@ import pytest
 from sphfw.assembly import generate
 from sphfw.config import load_config
 from sphfw.errors import ConfigError
-from sphfw.plugin import Term
 from sphfw.planner import BoundTerm, bind_terms, plan
+from sphfw.plugin import Term
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -116,6 +116,6 @@ def test_the_cavity_puts_the_walls_kernel_and_velocity_sums_into_the_density_pas
 
 def test_the_plan_in_plugin_authors_md_is_the_generated_one() -> None:
     text = (REPO / "docs" / "plugin_authors.md").read_text()
-    printed = re.search(r"```text\n(One evaluation: pass_1_particle -> force_pass.*?)```", text, re.S)
+    printed = re.search(r"```text\n(One evaluation: pass_1_particle -> force_pass.*?)```", text, re.DOTALL)
     assert printed is not None
     assert printed.group(1).strip() == plan_of("dam_break_2d.yaml")
