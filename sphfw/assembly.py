@@ -41,6 +41,7 @@ from typing import Any
 import numba
 import numpy as np
 
+from .errors import ConfigError
 from .io import write_text
 from .particles import BOUNDARY, FLUID, OUTSIDE
 from .planner import (
@@ -158,8 +159,10 @@ def _collect_terms(plugins: dict[str, Plugin], dim: int) -> tuple[list[BoundTerm
     for bt in kept:
         named = bt.term.fields | ({bt.term.target} if bt.term.stage == "sum" else set())
         unknown = sorted(named - set(shapes))
-        if unknown:
-            raise ValueError(f"{bt.slot} term {bt.alias}: unknown particle fields {unknown}")
+        if unknown:  # an unsatisfied read: no chosen plugin declares the field
+            raise ConfigError(f"physics.{bt.slot}: {bt.describe()}: no chosen plugin declares the particle "
+                              f"field{'s' if len(unknown) > 1 else ''} {', '.join(unknown)} (a FieldSpec of "
+                              "auxiliary_fields(), or a core or optional field)")
         if bt.term.stage == "sum" and bt.term.reduction == "max" and shapes[bt.term.target]:
             raise ValueError(f"{bt.slot} term {bt.alias}: a max reduction needs a scalar target")
     return kept, shapes

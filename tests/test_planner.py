@@ -119,3 +119,17 @@ def test_the_plan_in_plugin_authors_md_is_the_generated_one() -> None:
     printed = re.search(r"```text\n(One evaluation: pass_1_particle -> force_pass.*?)```", text, re.DOTALL)
     assert printed is not None
     assert printed.group(1).strip() == plan_of("dam_break_2d.yaml")
+
+
+def test_a_term_reading_a_field_no_plugin_declares_is_a_config_error_naming_it() -> None:
+    from sphfw.assembly import scheme_fields
+    from sphfw.plugin import KernelPlugin
+
+    cfg = load_config(REPO / "configs" / "dam_break_2d.yaml")
+    plugins = dict(cfg.plugins)
+    stray = Term(stage="particle", func=uses, reads=("no_such_field",), writes=("p_over_rho2",))
+    kernel = next(p for p in plugins.values() if isinstance(p, KernelPlugin))
+    kernel.terms = lambda: [stray]  # type: ignore[method-assign]
+    with pytest.raises(ConfigError, match=r"physics.kernel: kernel: .*uses: reads no_such_field; writes p_over_rho2: no "
+                                          r"chosen plugin declares the particle field no_such_field"):
+        scheme_fields(plugins, 2)
