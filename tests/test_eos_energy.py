@@ -10,6 +10,7 @@ from helpers import simulation
 from sphfw.errors import ConfigError
 from sphfw.plugin import EOSPlugin, SceneContext
 from sphfw.registry import get_registry
+from sphfw.sdk.testing import check_eos_round_trip
 
 REG = get_registry()
 EOS_NAMES = REG.names("eos")
@@ -43,13 +44,9 @@ def pressure_and_sound_speed(eos: EOSPlugin, ctx: SceneContext, rho: np.ndarray,
 @pytest.mark.parametrize("name", EOS_NAMES)
 def test_eos_round_trips_the_pressure(name: str) -> None:
     eos = make_eos(name)
-    ctx = context(eos)
-    gauge = np.linspace(0.0, 2.0e5, 9)
-    rho, e = eos.initial_state(np.full(9, 1000.0), gauge, ctx)
-    p, c = pressure_and_sound_speed(eos, ctx, rho, e)
-    background = getattr(eos.params, "background_pressure", 0.0)
-    np.testing.assert_allclose(p, gauge + background, rtol=1e-10, atol=1e-6)
-    assert np.all(c[gauge > 0.0] > 0.0)  # an ideal gas at p = 0 has no sound speed
+    if "p" not in eos.terms()[0].writes:
+        pytest.skip("the pressure is evolved, not a function of the state (tests/test_edac.py)")
+    check_eos_round_trip(eos, context(eos), np.linspace(0.0, 2.0e5, 9))  # an ideal gas at p = 0 has no sound speed
 
 
 @pytest.mark.parametrize("name", EOS_NAMES)

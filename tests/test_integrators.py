@@ -8,12 +8,11 @@ import pytest
 from conftest import small_tank
 from helpers import run_steps, simulation, sound_wave
 
-from sphfw.particles import FLUID, State
+from sphfw.particles import FLUID
 from sphfw.registry import get_registry
+from sphfw.sdk.testing import check_integrator_order
 
 REG = get_registry()
-OMEGA = 2.0 * np.pi
-PERIODS = 2.0
 ORDER = {"euler": 1, "leapfrog": 2, "velocity_verlet": 2, "symplectic": 2, "predictor_corrector": 2,
          "tvd_rk3": 3, "rk4": 4, "verlet": 2}
 """Formal orders. ``verlet``'s Euler step every 40 steps slows its convergence at coarse dt:
@@ -21,43 +20,10 @@ measured slopes 1.6, 1.7, 1.92, 1.98 from 64 to 1024 steps per period (2.00 thro
 the Euler steps)."""
 
 
-def _oscillator() -> State:
-    """Particles with x'' = -omega^2 x, x(0) = 1, v(0) = 0, and an evolved q with q' = v (q = x - 1 + q0)."""
-    n = 3
-    fields = {"x": np.ones((n, 1)), "v": np.zeros((n, 1)), "q": np.full(n, 5.0), "kind": np.full(n, FLUID),
-              "id": np.arange(n)}
-    state = State(fields, {"dv": np.zeros((n, 1)), "dq": np.zeros(n)}, {"q": "dq"})
-    _evaluate(state)
-    return state
-
-
-def _evaluate(state: State) -> None:
-    state.rates["dv"][:] = -OMEGA**2 * state.fields["x"]
-    state.rates["dq"][:] = state.fields["v"][:, 0]
-
-
-def _error(name: str, steps_per_period: int) -> float:
-    integrator = REG.get("integrator", name).cls(REG.get("integrator", name).cls.Parameters())
-    state = _oscillator()
-    dt = 1.0 / steps_per_period
-    for k in range(int(PERIODS * steps_per_period)):
-        integrator.step(state, dt, _evaluate)
-        state.step = k + 1
-        _evaluate(state)  # the rates of the new state, as Simulation.refresh does
-    t = PERIODS  # omega t = 2 pi PERIODS: back at the start
-    exact_x, exact_v = np.cos(OMEGA * t), -OMEGA * np.sin(OMEGA * t)
-    f = state.fields
-    return float(max(abs(f["x"][0, 0] - exact_x), abs(f["v"][0, 0] - exact_v) / OMEGA, abs(f["q"][0] - (exact_x - 1.0 + 5.0))))
-
-
 @pytest.mark.parametrize("name", REG.names("integrator"))
 def test_error_falls_at_the_formal_order(name: str) -> None:
-    # dt = 1/256 ... 1/1024 of the period: small enough for the asymptotic slope (verlet's too),
-    # large enough that rk4's error (1.5e-10 at 1/1024) stays above round-off. Acceptance: slope
-    # within 0.3 of the formal order.
-    errors = [_error(name, n) for n in (256, 512, 1024)]
-    slopes = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
-    assert np.all(np.abs(slopes - ORDER[name]) < 0.3), (errors, slopes)
+    # acceptance: slope within 0.3 of the formal order (sphfw.sdk.testing.check_integrator_order)
+    check_integrator_order(REG.get("integrator", name).cls, ORDER[name])
 
 
 def test_every_integrator_has_an_expected_order() -> None:

@@ -10,7 +10,8 @@ package runs them over its own, e.g. in the test that ``sphfw new-plugin`` write
         check_kernel(MyKernel)
 
 Each check raises ``AssertionError`` naming the plugin, the dimension and the value that is off;
-none needs pytest. Families covered: ``kernel`` (:func:`check_kernel`); any family's parameter
+none needs pytest. Families covered: ``kernel`` (:func:`check_kernel`), ``integrator``
+(:func:`check_integrator_order`), ``eos`` (:func:`check_eos_round_trip`); any family's parameter
 model (:func:`check_parameters_reject_unknown_keys`).
 """
 from __future__ import annotations
@@ -26,7 +27,15 @@ from pydantic import ValidationError
 from scipy import integrate
 from scipy.spatial import cKDTree
 
-from ..plugin import KernelPlugin, Parameters, Plugin
+from ..particles import FLUID, State
+from ..plugin import (
+    EOSPlugin,
+    IntegratorPlugin,
+    KernelPlugin,
+    Parameters,
+    Plugin,
+    SceneContext,
+)
 
 DIMENSIONS = (1, 2, 3)
 UNKNOWN_KEY = "sphfw_testing_no_such_parameter"
@@ -268,3 +277,72 @@ def check_kernel(cls: type[KernelPlugin], params: Mapping[str, Any] | None = Non
     for dim in dimensions:
         for check in KERNEL_CHECKS:
             check(kernel, dim)
+
+
+OSCILLATOR_OMEGA = 2.0 * math.pi
+"""Angular frequency of the harmonic oscillator the integrator checks step (one period per unit time)."""
+
+
+def _oscillator() -> State:
+    """Particles with x'' = -omega^2 x, x(0) = 1, v(0) = 0, and an evolved q with q' = v (q = x - 1 + q0)."""
+    n = 3
+    fields = {"x": np.ones((n, 1)), "v": np.zeros((n, 1)), "q": np.full(n, 5.0), "kind": np.full(n, FLUID),
+              "id": np.arange(n)}
+    state = State(fields, {"dv": np.zeros((n, 1)), "dq": np.zeros(n)}, {"q": "dq"})
+    _oscillator_rates(state)
+    return state
+
+
+def _oscillator_rates(state: State) -> None:
+    state.rates["dv"][:] = -OSCILLATOR_OMEGA**2 * state.fields["x"]
+    state.rates["dq"][:] = state.fields["v"][:, 0]
+
+
+def integrator_error(integrator: IntegratorPlugin, steps_per_period: int, periods: float = 2.0) -> float:
+    """The largest error of x, v / omega and an evolved field q after ``periods`` periods of the
+    oscillator x'' = -omega^2 x (q' = v), at ``steps_per_period`` steps a period."""
+    state = _oscillator()
+    dt = 1.0 / steps_per_period
+    for k in range(int(periods * steps_per_period)):
+        integrator.step(state, dt, _oscillator_rates)
+        state.step = k + 1
+        _oscillator_rates(state)  # the rates of the new state, as the run loop's refresh gives them
+    exact_x, exact_v = np.cos(OSCILLATOR_OMEGA * periods), -OSCILLATOR_OMEGA * np.sin(OSCILLATOR_OMEGA * periods)
+    f = state.fields
+    return float(max(abs(f["x"][0, 0] - exact_x), abs(f["v"][0, 0] - exact_v) / OSCILLATOR_OMEGA,
+                     abs(f["q"][0] - (exact_x - 1.0 + 5.0))))
+
+
+def check_integrator_order(cls: type[IntegratorPlugin], order: int, params: Mapping[str, Any] | None = None,
+                           steps: tuple[int, ...] = (256, 512, 1024), tolerance: float = 0.3) -> None:
+    """The integrator's error on the harmonic oscillator falls at its formal ``order`` as dt halves
+    (each slope within ``tolerance``), for x, v and a third evolved field alike. The default dt
+    of 1/256 to 1/1024 of the period is small enough for the asymptotic slope and large enough that
+    a fourth-order scheme's error (1.5e-10 at 1/1024) stays above round-off."""
+    check_parameters_reject_unknown_keys(cls)
+    integrator = cls(cls.Parameters.model_validate(dict(params or {})))
+    errors = np.array([integrator_error(integrator, n) for n in steps])
+    slopes = np.log2(errors[:-1] / errors[1:])
+    assert np.all(np.abs(slopes - order) < tolerance), \
+        f"{cls.__name__}: errors {errors.tolist()} at {list(steps)} steps a period fall at slopes {slopes.tolist()}, " \
+        f"not {order}"
+
+
+def check_eos_round_trip(eos: EOSPlugin, ctx: SceneContext, pressures: np.ndarray, rel: float = 1e-10,
+                         abs_: float = 1e-6) -> None:
+    """The density (and energy) ``initial_state`` gives for each gauge pressure makes the EOS's own
+    particle term return that pressure plus the background, and a positive sound speed where the
+    pressure is positive; for an EOS whose first term computes ``p`` (not one that evolves it)."""
+    term = eos.terms()[0]
+    assert "p" in term.writes, f"{type(eos).__name__}: its first term does not compute p (an evolved pressure)"
+    n = len(pressures)
+    rho, e = eos.initial_state(np.full(n, ctx.rho0), pressures, ctx)
+    arrays = {"rho": rho, "e": e}
+    params = eos.runtime_parameters(ctx)
+    values = [term.python_function(i, *(arrays[name] for name in term.reads), params) for i in range(n)]
+    p, c = np.array([v[0] for v in values]), np.array([v[1] for v in values])
+    background = getattr(eos.params, "background_pressure", 0.0)
+    expected = pressures + background
+    bad = np.abs(p - expected) > np.maximum(rel * np.abs(expected), abs_)
+    assert not bad.any(), f"{type(eos).__name__}: p {p[bad].tolist()} for the gauge pressures {pressures[bad].tolist()}"
+    assert np.all(c[pressures > 0.0] > 0.0), f"{type(eos).__name__}: a sound speed not positive: {c.tolist()}"
