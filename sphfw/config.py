@@ -311,7 +311,7 @@ def _per_material(registry: Registry, family: Family, own: Plugin, top: TopLevel
     for name, material in top.scene.materials.items():
         section = getattr(material, family.key, None)
         if section is None:
-            section = top.physics.get(family.key, family.default)
+            section = top.physics.get(family.key)
         plugin, _ = plugin_from_section(registry, family.key, section, source,
                                         ("scene", "materials", name, family.key), family.default, allow_import)  # type: ignore[arg-type]
         members.append(plugin)

@@ -2,6 +2,7 @@
 neighbour lists they walk (rebuilt by the neighbour search plugin when a pair could be missing)."""
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -87,7 +88,7 @@ class Evaluator:
         lists = {"particles": nl, "mirrors": self.mirror_neighbours or nl}
         return {kind: {**values, "nbr_start": lst.start, "nbr_index": lst.index} for kind, lst in lists.items()}
 
-    @property
+    @functools.cached_property
     def parameter_names(self) -> list[str]:
         """The passes' name of each tuple of ``params``."""
         return [f"params_{slot_name(slot)}" for slot in self.scheme.source.slots_with_terms]

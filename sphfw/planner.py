@@ -133,16 +133,16 @@ def slot_name(slot: str) -> str:
     return slot.replace(".", "_")
 
 
+def family_rank(plugin: Plugin) -> int:
+    """The rank its family declares (``Family.rank``; the default rank for a family not declared)."""
+    family = get_registry().families.get(plugin.family)
+    return family.rank if family is not None else 1000
+
+
 def slots_in_rank_order(plugins: Mapping[str, Plugin]) -> list[str]:
     """The scheme's slots, by their families' rank (then as the config lists them)."""
-    families = get_registry().families
     order = {slot: k for k, slot in enumerate(plugins)}
-
-    def rank(slot: str) -> tuple[int, int]:
-        family = families.get(plugins[slot].family)
-        return (family.rank if family is not None else 1000, order[slot])
-
-    return sorted(plugins, key=rank)
+    return sorted(plugins, key=lambda slot: (family_rank(plugins[slot]), order[slot]))
 
 
 def bind_terms(plugins: Mapping[str, Plugin]) -> list[BoundTerm]:
@@ -151,12 +151,11 @@ def bind_terms(plugins: Mapping[str, Plugin]) -> list[BoundTerm]:
     bound: list[BoundTerm] = []
     for s, slot in enumerate(slots_in_rank_order(plugins)):
         plugin = plugins[slot]
-        family_rank = get_registry().families[plugin.family].rank if plugin.family in get_registry().families else 1000
         for k, term, material in _member_terms(plugin):
             prefix = slot_name(slot) if material is None else f"{slot_name(slot)}_m{material}"
             bound.append(BoundTerm(slot, f"{prefix}_{k}_{term.python_function.__name__}", term, material,
                                    gate=() if material is None else (material,), clock=_member_clock(plugin, material),
-                                   rank=(family_rank, s, material or 0, k)))
+                                   rank=(family_rank(plugin), s, material or 0, k)))
     bound = _triggered(bound)
     gates = _rate_gates(plugins)
     return [replace(bt, gate=gates.get(bt.term.target, ())) if not bt.gate else bt for bt in bound]
@@ -164,9 +163,8 @@ def bind_terms(plugins: Mapping[str, Plugin]) -> list[BoundTerm]:
 
 def _triggered(bound: list[BoundTerm]) -> list[BoundTerm]:
     """The terms without ``triggered_by``, and those with it whose fields another term changes on the walls."""
-    wall_changes = [(bt, bt.term.changes) for bt in bound if bt.on_walls and not bt.term.triggered_by]
-    return [bt for bt in bound if not bt.term.triggered_by
-            or any(set(bt.term.triggered_by) & changes for _, changes in wall_changes)]
+    wall_changes = set().union(*(bt.term.changes for bt in bound if bt.on_walls and not bt.term.triggered_by))
+    return [bt for bt in bound if not bt.term.triggered_by or set(bt.term.triggered_by) & wall_changes]
 
 
 def _member_terms(plugin: Plugin) -> list[tuple[int, Term, int | None]]:
@@ -288,27 +286,18 @@ def order_terms(terms: list[BoundTerm]) -> list[BoundTerm]:
         if not ready:
             raise ConfigError("the chosen plugins' terms need each other's results in a cycle: "
                               + ", ".join(sorted(terms[k].describe() for k in left)))
-        last = terms[done[-1]] if done else None
-        pick = min(ready, key=lambda k: (not _joins(last, terms[k], [terms[d] for d in done]), terms[k].rank))
+        current = group_passes([terms[d] for d in done])[-1] if done else None
+        pick = min(ready, key=lambda k: (not _joins(current, terms[k]), terms[k].rank))
         done.append(pick)
         left.remove(pick)
     return [terms[k] for k in done]
 
 
-def _joins(last: BoundTerm | None, bt: BoundTerm, done: list[BoundTerm]) -> bool:
-    """Whether ``bt`` could run in the pass the last placed term is in."""
-    if last is None or last.term.stage != bt.term.stage or _neighbours(last) != _neighbours(bt):
+def _joins(current: PassPlan | None, bt: BoundTerm) -> bool:
+    """Whether ``bt`` could run in the pass being built (``current``)."""
+    if current is None or current.kind != bt.term.stage or current.neighbours != _neighbours(bt):
         return False
-    if bt.term.stage != "sum":
-        return True
-    current = _current_pass(done)
-    return not (bt.reads & {t.term.target for t in current})
-
-
-def _current_pass(done: list[BoundTerm]) -> list[BoundTerm]:
-    """The terms of the pass the last placed term is in."""
-    plans = group_passes(done)
-    return plans[-1].terms if plans else []
+    return bt.term.stage != "sum" or not (bt.reads & set(current.targets))
 
 
 def _neighbours(bt: BoundTerm) -> str:
