@@ -49,7 +49,6 @@ from .planner import (
     PassPlan,
     bind_terms,
     plan,
-    slot_name,
     slots_in_rank_order,
 )
 from .plugin import (
@@ -414,7 +413,8 @@ def _function(plan: PassPlan, outputs: list[str], slots: list[str], extra: list[
     the outputs it writes."""
     text = "\n".join(body)
     used = set(re.findall(r"[A-Za-z_][A-Za-z0-9_]*", text))
-    candidates = [*shape.fields, *NEIGHBOUR_ARGS, "kernel_sigma", *(f"params_{slot_name(f)}" for f in slots), *extra]
+    terms = sorted(plan.terms, key=lambda bt: (slots.index(bt.slot), bt.material or 0))
+    candidates = [*shape.fields, *NEIGHBOUR_ARGS, "kernel_sigma", *dict.fromkeys(bt.params for bt in terms), *extra]
     plan.inputs = [name for name in candidates if name in used]
     wrapped = textwrap.fill(", ".join([*plan.inputs, *outputs]), width=88, subsequent_indent="    ")
     return f"@njit({pass_options(shape.parallel)})\ndef {plan.name}(\n    {wrapped}\n):\n" + textwrap.indent(text, "    ")
@@ -441,7 +441,6 @@ def _sum_pass(plan: PassPlan, shape: LoopShape, slots: list[str]) -> str:
     body = [
         "n = x.shape[0]",
         *_uniform_h(shape),
-        *_unpacking(plan.terms),
         "for i in prange(n):",
         *_skip_inert(shape.walls_in_sums, kept, _walls_only(plan.terms)),
         *init,
@@ -459,13 +458,8 @@ def _uniform_h(shape: LoopShape) -> list[str]:
     return ["h_uniform = h[0] if n > 0 else 1.0", f"{UNIFORM_H_FIELD} = uniform(h_uniform)"]
 
 
-def _unpacking(terms: list[BoundTerm]) -> list[str]:
-    """The lines, before a pass's particle loop, taking its members' tuples out of their slots'."""
-    return sorted({bt.unpacking for bt in terms} - {""})
-
-
 def _particle_pass(plan: PassPlan, shape: LoopShape, slots: list[str]) -> str:
-    body = ["n = x.shape[0]", *_unpacking(plan.terms), "for i in prange(n):"]
+    body = ["n = x.shape[0]", "for i in prange(n):"]
     for bt in plan.terms:
         outs = [f"{bt.alias}_{w}" for w in bt.term.writes]
         reads = "".join(f", {name}" for name in bt.term.reads)
@@ -505,7 +499,6 @@ def _force_pass(plan: PassPlan, shape: LoopShape, slots: list[str]) -> str:
     lines = [
         "n = x.shape[0]",
         *_uniform_h(shape),
-        *_unpacking(plan.terms),
         "for i in prange(n):",
         *_skip_inert(shape.walls_in_sums, zero_rates),
         "    i_moves = kind[i] == FLUID",

@@ -12,14 +12,8 @@ from .assembly import CompiledScheme, PassPlan
 from .errors import InstabilityError
 from .neighbours import NeighbourList, build_neighbour_list, is_valid
 from .particles import BOUNDARY, FLUID, OUTSIDE, State
-from .planner import slot_name
 from .plugin import MIRROR_FIELD, NeighbourSearchPlugin
-
-
-def padded(values: tuple[Any, ...]) -> tuple[Any, ...]:
-    """Run-time parameters as a non-empty float tuple (one numba type per length); a tuple of
-    such tuples for a slot with one plugin per material."""
-    return tuple(padded(v) if isinstance(v, tuple) else float(v) for v in values) or (0.0,)
+from .runtime_parameters import clocked, with_clock
 
 
 @dataclass
@@ -33,7 +27,8 @@ class Evaluator:
     skin: float
     lower: np.ndarray
     period: np.ndarray
-    params: list[tuple[float, ...]]
+    params: dict[str, tuple[float, ...]]
+    """The run-time tuples by the passes' argument name (``sphfw.runtime_parameters``)."""
     gravity: tuple[float, ...]
     intervals: dict[str, int] = field(default_factory=dict)
     """Family -> steps between two runs of its periodic passes."""
@@ -45,12 +40,8 @@ class Evaluator:
     moves only with its wall particle, whose displacement the Verlet list's check includes; for
     ``mirror_fluid`` terms."""
     rebuilds: int = 0
-    stepped: list[int] = field(default_factory=list)
-    """Indices into ``params`` of the plugins that take the step size as a last parameter."""
     time_step: float = 0.0
-    """Size of the step being taken (the last one between steps), for the ``stepped`` plugins."""
-    timed: list[int] = field(default_factory=list)
-    """Indices into ``params`` of the plugins that take the simulated time as a last parameter."""
+    """Size of the step being taken (the last one between steps), for the tuples with a ``dt`` field."""
     time: float = 0.0
     """Simulated time of the evaluations: mid-step during a step, the state's time between steps."""
 
@@ -82,16 +73,16 @@ class Evaluator:
         nl = self.neighbour_list(fields)
         values: dict[str, Any] = {name: fields[name] for name in self.scheme.source.fields}
         values.update(period=self.period, kernel_sigma=self.kernel_sigma, gravity=self.gravity)
-        for k, (name, params) in enumerate(zip(self.parameter_names, self.params)):
-            values[name] = params + ((self.time_step,) if k in self.stepped else ()) + \
-                ((self.time,) if k in self.timed else ())
+        values.update(self.params)
+        values.update({name: with_clock(self.params[name], takes, self.time_step, self.time)
+                       for name, takes in self.clocked.items()})
         lists = {"particles": nl, "mirrors": self.mirror_neighbours or nl}
         return {kind: {**values, "nbr_start": lst.start, "nbr_index": lst.index} for kind, lst in lists.items()}
 
     @functools.cached_property
-    def parameter_names(self) -> list[str]:
-        """The passes' name of each tuple of ``params``."""
-        return [f"params_{slot_name(slot)}" for slot in self.scheme.source.slots_with_terms]
+    def clocked(self) -> dict[str, tuple[bool, bool]]:
+        """The tuples that take the step size or the time (``sphfw.runtime_parameters.clocked``)."""
+        return clocked(self.params)
 
     @staticmethod
     def inputs(plan: PassPlan, arguments: dict[str, dict[str, Any]]) -> list[Any]:

@@ -46,10 +46,6 @@ class MaterialEOS(EOSPlugin):
                 raise ConfigError(f"{name}: {type(plugin).__name__} evolves a field of its own (a force-stage "
                                   "term), which a material's equation of state cannot yet")
         self.weakly_compressible = all(plugin.weakly_compressible for plugin in self.plugins)
-        # the Evaluator appends dt and the time after the members' tuples; each member's terms
-        # get what they take appended to their own (sphfw.assembly)
-        self.uses_time_step = any(plugin.uses_time_step for plugin in self.plugins)  # type: ignore[misc]
-        self.uses_time = any(plugin.uses_time for plugin in self.plugins)
 
     @classmethod
     def combine(cls, members: list[Plugin], names: list[str], densities: list[float]) -> Plugin:
@@ -80,7 +76,7 @@ class MaterialEOS(EOSPlugin):
         return max(self.member_context(k, ctx).sound_speed for k in range(len(self.plugins)))
 
     def runtime_parameters(self, ctx: SceneContext) -> tuple[tuple[float, ...], ...]:
-        """One tuple per material, in material order: what ``params_eos[k]`` holds in the passes."""
+        """One tuple per material, in material order: the passes' ``params_eos_m<k>``."""
         return tuple(plugin.runtime_parameters(self.member_context(k, ctx)) for k, plugin in enumerate(self.plugins))
 
     def density_for_pressure(self, p: np.ndarray, ctx: SceneContext) -> np.ndarray:

@@ -59,13 +59,10 @@ class BoundTerm:
     term: Term
     material: int | None = None
     """For a slot filled per material (the EOS, the energy equation), the material whose member
-    this term is: it runs with ``params_<slot>_k``, its member's tuple (``unpacking``)."""
+    this term is: it runs with ``params_<slot>_m<k>``, its member's tuple."""
     gate: tuple[int, ...] = ()
     """The materials whose particles i the term runs for (behind ``if material[i] == k or ...``);
     empty: every particle's."""
-    clock: tuple[int, ...] = ()
-    """Where the step size and the time this member takes sit in the slot's tuple (after the
-    members' tuples), to be appended to its own."""
     rank: tuple[int, ...] = ()
     """The tie order: family rank, slot, member, term."""
 
@@ -76,16 +73,8 @@ class BoundTerm:
 
     @property
     def params(self) -> str:
-        return f"params_{self.name}" + (f"_{self.material}" if self.material is not None else "")
-
-    @property
-    def unpacking(self) -> str:
-        """The line, before the particle loop, that takes this member's tuple out of the slot's
-        (numba's parallel loops take flat tuples of floats only)."""
-        if self.material is None:
-            return ""
-        clock = "".join(f" + (params_{self.name}[{k}],)" for k in self.clock)
-        return f"{self.params} = params_{self.name}[{self.material}]{clock}"
+        """The passes' argument holding this term's run-time tuple."""
+        return argument_name(self.slot, self.material)
 
     @property
     def on_walls(self) -> bool:
@@ -133,6 +122,12 @@ def slot_name(slot: str) -> str:
     return slot.replace(".", "_")
 
 
+def argument_name(slot: str, material: int | None = None) -> str:
+    """The passes' argument holding the run-time tuple of ``slot`` (of its member ``material``)."""
+    name = f"params_{slot_name(slot)}"
+    return name if material is None else f"{name}_m{material}"
+
+
 def family_rank(plugin: Plugin) -> int:
     """The rank its family declares (``Family.rank``; the default rank for a family not declared)."""
     family = get_registry().families.get(plugin.family)
@@ -154,7 +149,7 @@ def bind_terms(plugins: Mapping[str, Plugin]) -> list[BoundTerm]:
         for k, term, material in _member_terms(plugin):
             prefix = slot_name(slot) if material is None else f"{slot_name(slot)}_m{material}"
             bound.append(BoundTerm(slot, f"{prefix}_{k}_{term.python_function.__name__}", term, material,
-                                   gate=() if material is None else (material,), clock=_member_clock(plugin, material),
+                                   gate=() if material is None else (material,),
                                    rank=(family_rank(plugin), s, material or 0, k)))
     bound = _triggered(bound)
     gates = _rate_gates(plugins)
@@ -189,18 +184,6 @@ def _rate_gates(plugins: Mapping[str, Plugin]) -> dict[str, tuple[int, ...]]:
             if len(evolving) < len(members):
                 gates[target] = evolving
     return gates
-
-
-def _member_clock(plugin: Plugin, material: int | None) -> tuple[int, ...]:
-    """Indices of the step size and time (those member ``material`` takes) in the tuple of a
-    slot of several members: the Evaluator appends them after the members' own tuples."""
-    if material is None:
-        return ()
-    members = plugin.members
-    member = members[material]
-    stepped = any(m.uses_time_step for m in members)
-    return ((len(members),) if member.uses_time_step else ()) + \
-        ((len(members) + int(stepped),) if member.uses_time else ())
 
 
 def _edges(terms: list[BoundTerm]) -> dict[int, set[int]]:

@@ -9,8 +9,8 @@ reference and equation, and either numba-compilable *terms* (physics the assembl
 into the compiled passes) or plain Python hooks (integrators, time-step control).
 
 Terms are module-level ``@njit`` functions with fixed leading arguments, followed by the
-particle arrays named in ``reads`` (in that order) and a tuple of float64 run-time
-parameters:
+particle arrays named in ``reads`` (in that order) and the plugin's run-time parameters
+``params``, a named tuple of floats the term reads by name (``params.alpha``):
 
 * ``stage="sum"`` and ``stage="force"`` (neighbour passes):
   ``f(i, j, r, w, xij, vij, gradw, *reads, params)`` where ``xij = x_i - x_j``,
@@ -48,12 +48,14 @@ term. Terms with
 :meth:`Plugin.interval_steps` steps instead (e.g. a Shepard density filter).
 
 Run-time parameters are returned by :meth:`Plugin.runtime_parameters`, so a parameter
-change never recompiles; the compiled code depends only on the choice of plugins. A plugin whose
-terms depend on the step size (a transport-velocity correction, Adami et al. 2013) sets
-``uses_time_step``: the size of the step being taken is then appended to its tuple (0 before the
-first step). A plugin whose terms depend on the simulated time (a programmed detonation front)
-sets ``uses_time``: the time of the evaluation (mid-step during a step, as for moving walls) is
-appended after that.
+change never recompiles; the compiled code depends only on the choice of plugins. They are an
+instance of a ``typing.NamedTuple`` class defined at module level whose fields are all floats (the
+class is part of the compiled type; numba's parallel loops take flat tuples of floats only). Two
+field names are filled in by the evaluator at each evaluation: ``dt``, the size of the step being
+taken (0 before the first step), for terms that depend on it (a transport-velocity correction,
+Adami et al. 2013), and ``time``, the simulated time of the evaluation (mid-step during a step, as
+for moving walls), for terms that depend on it (a programmed detonation front). Declare them with
+a default of 0.0.
 """
 from __future__ import annotations
 
@@ -273,6 +275,13 @@ class SceneContext:
     """The chosen integrator's default Courant number (``IntegratorPlugin.default_cfl``)."""
 
     @property
+    def gravity_xyz(self) -> tuple[float, float, float]:
+        """(g_x, g_y, g_z): the body acceleration padded with zeros to three components, for a
+        run-time tuple (whose fields are the same in every dimension)."""
+        gx, gy, gz = (*(float(g) for g in self.gravity), 0.0, 0.0, 0.0)[:3]
+        return gx, gy, gz
+
+    @property
     def potential_gravity(self) -> np.ndarray:
         """The body acceleration along the axes where it has a potential -g.x: zero along a
         periodic axis, where a body force drives the flow instead (Poiseuille)."""
@@ -287,10 +296,6 @@ class Plugin:
     Parameters: ClassVar[type[Parameters]] = NoParameters
     dimensions: ClassVar[tuple[int, ...]] = (1, 2, 3)
     """The scene dimensions the plugin works in; a config choosing it for another is refused."""
-    uses_time_step: ClassVar[bool] = False
-    """Whether the step size dt is appended to this plugin's run-time parameters at each evaluation."""
-    uses_time: bool = False
-    """Whether the simulated time is appended to this plugin's run-time parameters (after dt)."""
 
     def __init__(self, params: Parameters) -> None:
         self.params = params
@@ -308,7 +313,8 @@ class Plugin:
         return 1
 
     def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        """Numbers handed to this plugin's terms at run time, as a tuple of floats."""
+        """Numbers handed to this plugin's terms at run time: a ``NamedTuple`` of floats (the
+        module docstring), or ``()`` for terms that read none."""
         return ()
 
     @property

@@ -403,8 +403,8 @@ def _run(sim: Simulation, outdir: Path, show_progress: bool, compile_seconds: fl
              __version__, state.n, int((state.fields["kind"] == FLUID).sum()), ctx.dimension, ctx.h, ctx.sound_speed)
     log.info("compiled passes: %s", sim.evaluate.scheme.path)
     log.info("set-up and compilation took %.2f s", compile_seconds)
-    for slot, params in zip(sim.evaluate.scheme.source.slots_with_terms, sim.evaluate.params):
-        log.info("run-time parameters of %s (%s): %s", slot, type(cfg.plugins[slot]).__name__, params)
+    for name, params in sim.evaluate.params.items():
+        log.info("run-time parameters %s: %s", name, params)
     versions = package_versions(cfg)
     log.info("versions: %s", ", ".join(f"{k} {v}" for k, v in versions.items()))
     attrs = {"sphfw_version": __version__, "versions": json.dumps(versions), "config": cfg.to_yaml(),

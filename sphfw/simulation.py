@@ -13,7 +13,7 @@ from .assembly import load_scheme
 from .config import ResolvedConfig
 from .diagnostics import diagnostics_row, leaked_particles
 from .errors import InstabilityError
-from .evaluator import Evaluator, padded
+from .evaluator import Evaluator
 from .health import Health
 from .particles import FLUID, OUTSIDE, State
 from .plugin import (
@@ -32,6 +32,7 @@ from .plugin import (
     WallMotionPlugin,
 )
 from .roles import role
+from .runtime_parameters import runtime_arguments
 from .scene.build import WALL_ENTRY, BuiltScene
 from .scene.geometry import Wall
 
@@ -95,10 +96,7 @@ def prepare(cfg: ResolvedConfig) -> tuple[State, Evaluator, BuiltScene]:
                          one_h=bool(h.size) and bool(np.all(h == h[0])), parallel=threaded(cfg))
     kernel, search = role(plugins, KernelPlugin), role(plugins, NeighbourSearchPlugin)
     n, dim = fields["x"].shape
-    slots = scheme.source.slots_with_terms
-    params = [padded(plugins[slot].runtime_parameters(ctx)) for slot in slots]
-    stepped = [k for k, slot in enumerate(slots) if plugins[slot].uses_time_step]
-    timed = [k for k, slot in enumerate(slots) if plugins[slot].uses_time]
+    params = runtime_arguments(plugins, scheme.source.slots_with_terms, ctx)
     domain = cfg.scene.domain
     evaluator = Evaluator(
         scheme,
@@ -112,8 +110,6 @@ def prepare(cfg: ResolvedConfig) -> tuple[State, Evaluator, BuiltScene]:
         ctx.gravity,
         {slot: plugins[slot].interval_steps() for slot in scheme.source.periodic},
         {t: np.empty_like(fields[t]) for t in scheme.source.sum_targets},
-        stepped=stepped,
-        timed=timed,
     )
     rates: dict[str, np.ndarray] = {"dv": np.zeros((n, dim)), "nn": np.zeros(n, dtype=np.int64), "rmin": np.zeros(n)}
     rates.update({t: np.zeros((n, dim) if t in VECTOR_RATES else n) for t in scheme.source.force_targets})

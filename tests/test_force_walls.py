@@ -50,7 +50,7 @@ def monaghan_kajtar_force(sim: Simulation, i: int) -> np.ndarray:
     r = np.linalg.norm(xik, axis=1)
     q = r / f["h"][i]
     phi = np.where(q < 2.0, 1.77 / 32.0 * (1 + 2.5 * q + 2 * q**2) * np.clip(2 - q, 0, None) ** 5, 0.0)
-    strength_over_beta = sim.cfg.plugins["boundary"].runtime_parameters(sim.ctx)[0]
+    strength_over_beta = sim.cfg.plugins["boundary"].runtime_parameters(sim.ctx).strength_over_beta
     return strength_over_beta * ((phi / r**2)[:, None] * xik).sum(axis=0)
 
 
@@ -88,7 +88,7 @@ def test_monaghan_kajtar_force_is_eq_3_1_and_pushes_out_of_the_wall() -> None:
         assert np.allclose(wall_force[i], expected, rtol=1e-9, atol=1e-9 * np.abs(expected).max())
     assert wall_force[corner][0] > 0.0  # the corner particle is pushed off the side wall too
     # g D default: K / beta with D the fluid height; without gravity c0^2 / 200
-    assert sim.cfg.plugins["boundary"].runtime_parameters(sim.ctx)[0] == pytest.approx(20.0**2 / 200.0 / 3.0)
+    assert sim.cfg.plugins["boundary"].runtime_parameters(sim.ctx).strength_over_beta == pytest.approx(20.0**2 / 200.0 / 3.0)
 
 
 def test_monaghan_kajtar_walls_let_fluid_slide_freely() -> None:

@@ -18,6 +18,7 @@ from sphfw.plugin import (
     Term,
 )
 from sphfw.registry import get_registry
+from sphfw.sdk.testing import term_parameters
 
 REG = get_registry()
 FAMILIES = REG.scheme_families
@@ -66,9 +67,7 @@ def pair_arrays(term: Term, plugin: object, rng: np.random.Generator) -> list[np
 def test_coefficients_outside_the_declared_directions_are_zero(family: str, name: str, term: Term,
                                                              plugin: object) -> None:
     rng = np.random.default_rng(0)
-    params = tuple(float(v) for v in plugin.runtime_parameters(CTX)) or (0.0,)  # type: ignore[attr-defined]
-    if plugin.uses_time_step:  # type: ignore[attr-defined]
-        params += (1e-4,)
+    params = term_parameters(plugin, CTX, dt=1e-4)  # type: ignore[arg-type]
     returned = np.zeros(3)
     for _ in range(50):
         xij = rng.normal(size=DIM) * CTX.h

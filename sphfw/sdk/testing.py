@@ -36,9 +36,18 @@ from ..plugin import (
     Plugin,
     SceneContext,
 )
+from ..runtime_parameters import clocked, float_tuple, with_clock
 
 DIMENSIONS = (1, 2, 3)
 UNKNOWN_KEY = "sphfw_testing_no_such_parameter"
+
+
+def term_parameters(plugin: Plugin, ctx: SceneContext, dt: float = 0.0, time: float = 0.0) -> tuple[float, ...]:
+    """The run-time tuple the plugin's terms receive in a run of the scene ``ctx``, during a step
+    of size ``dt`` at the time ``time`` (for a call of a term's ``python_function``)."""
+    values = float_tuple(plugin.runtime_parameters(ctx), type(plugin).__name__)
+    takes = clocked({"params": values}).get("params")
+    return with_clock(values, takes, dt, time) if takes else values
 
 
 def _close(actual: float, expected: float, rel: float = 0.0, abs_: float = 0.0) -> bool:
@@ -338,7 +347,7 @@ def check_eos_round_trip(eos: EOSPlugin, ctx: SceneContext, pressures: np.ndarra
     n = len(pressures)
     rho, e = eos.initial_state(np.full(n, ctx.rho0), pressures, ctx)
     arrays = {"rho": rho, "e": e}
-    params = eos.runtime_parameters(ctx)
+    params = term_parameters(eos, ctx)
     values = [term.python_function(i, *(arrays[name] for name in term.reads), params) for i in range(n)]
     p, c = np.array([v[0] for v in values]), np.array([v[1] for v in values])
     background = getattr(eos.params, "background_pressure", 0.0)

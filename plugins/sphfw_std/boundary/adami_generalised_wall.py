@@ -26,7 +26,7 @@ fixed walls and walls at constant velocity.
 """
 from __future__ import annotations
 
-from typing import Literal
+from typing import Literal, NamedTuple
 
 from numba import njit
 from pydantic import Field
@@ -58,10 +58,11 @@ def kernel_weight(i, j, r, w, xij, vij, gradw, params):  # type: ignore[no-untyp
 
 @njit(inline="always")
 def pressure_moment(i, j, r, w, xij, vij, gradw, p, rho, wall_acceleration, params):  # type: ignore[no-untyped-def]
-    """p_f W_wf + rho_f ((g - a_w) . r_wf) W_wf; params hold g padded to three components."""
+    """p_f W_wf + rho_f ((g - a_w) . r_wf) W_wf."""
+    gravity = (params.gx, params.gy, params.gz)
     body_force = 0.0
     for d in range(len(xij)):
-        body_force += (params[d] - wall_acceleration[i, d]) * xij[d]
+        body_force += (gravity[d] - wall_acceleration[i, d]) * xij[d]
     return (p[j] + rho[j] * body_force) * w
 
 
@@ -87,7 +88,7 @@ def _smoothed_velocity(i, weight, wall_fluid_velocity, wall_velocity):  # type: 
 @njit(inline="always")
 def _pressure(i, weight, wall_pressure_sum, wall_fluid_tension, params):  # type: ignore[no-untyped-def]
     p_w = wall_pressure_sum[i] / weight[i] if weight[i] > 0.0 else 0.0
-    return floored(p_w, i, wall_fluid_tension, params[3] > 0.0)
+    return floored(p_w, i, wall_fluid_tension, params.no_suction > 0.0)
 
 
 @njit  # not inlined: parfors mis-analyse an inlined (float, tuple) return
@@ -115,6 +116,15 @@ class AdamiGeneralisedWallParameters(NoSuction):
         "no_slip", json_schema_extra={"unit": "-"},
         description="no_slip: v_w = 2 v_a - v~ (viscous flows, a lid); free_slip: only the normal "
                     "velocity is mirrored")
+
+
+class AdamiGeneralisedWallRuntime(NamedTuple):
+    gx: float
+    gy: float
+    gz: float
+    """The body acceleration g, padded with zeros to three components."""
+    no_suction: float
+    """1.0 to floor the wall pressure (``no_suction``), 0.0 not to."""
 
 
 class AdamiGeneralisedWall(BoundaryPlugin):
@@ -155,8 +165,8 @@ class AdamiGeneralisedWall(BoundaryPlugin):
             fields.append(FieldSpec("wall_normal", ("dim",), "sum_f V_f grad_w W_wf, pointing into the fluid"))
         return fields
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        return (*(list(ctx.gravity) + [0.0, 0.0, 0.0])[:3], float(self.params.no_suction))  # type: ignore[attr-defined]
+    def runtime_parameters(self, ctx: SceneContext) -> AdamiGeneralisedWallRuntime:
+        return AdamiGeneralisedWallRuntime(*ctx.gravity_xyz, float(self.params.no_suction))  # type: ignore[attr-defined]
 
     def check_plugins(self, plugins: dict[str, Plugin]) -> None:
         eos = plugins["eos"]

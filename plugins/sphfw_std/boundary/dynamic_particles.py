@@ -23,6 +23,8 @@ above it (dx = 0.05 m, ``tests/test_boundaries.py``).
 """
 from __future__ import annotations
 
+from typing import NamedTuple
+
 from numba import njit
 from pydantic import Field
 
@@ -38,8 +40,8 @@ from sphfw.sdk import (
 
 @njit
 def floored_wall_value(i, value, params):  # type: ignore[no-untyped-def]
-    """max(value_i, floor) for the floored field (rho or p); params = (floor,)."""
-    return (max(value[i], params[0]),)
+    """max(value_i, floor) for the floored field (rho or p)."""
+    return (max(value[i], params.floor),)
 
 
 class DynamicParticlesParameters(Parameters):
@@ -51,6 +53,11 @@ class DynamicParticlesParameters(Parameters):
 def pressure_from_density(eos: EOSPlugin) -> bool:
     """Whether the EOS computes p from rho (a barotropic particle term) rather than evolving p."""
     return any(t.stage == "particle" and "p" in t.writes and t.reads == ("rho",) for t in eos.terms())
+
+
+class DynamicParticlesRuntime(NamedTuple):
+    floor: float
+    """The floor of the floored wall field: rho0 for rho, 0 for p."""
 
 
 class DynamicParticles(BoundaryPlugin):
@@ -68,7 +75,7 @@ class DynamicParticles(BoundaryPlugin):
                      writes=(self.floored,))]
 
     def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        return (ctx.rho0 if self.floored == "rho" else 0.0,)
+        return DynamicParticlesRuntime(ctx.rho0 if self.floored == "rho" else 0.0)
 
     def check_plugins(self, plugins: dict[str, Plugin]) -> None:
         eos = plugins["eos"]

@@ -35,7 +35,7 @@ components and keeps the tangential one.
 """
 from __future__ import annotations
 
-from typing import Literal
+from typing import Literal, NamedTuple
 
 from numba import njit
 from pydantic import Field
@@ -99,20 +99,21 @@ def _ghost_velocity(i, d, mirror_map, mirror_weight, mirror_velocity, wall_veloc
 @njit  # not inlined: parfors mis-analyse an inlined (float, tuple) return
 def ghost_state(i, x, mirror_x, mirror_map, mirror_weight, mirror_pressure, mirror_density, mirror_velocity,  # type: ignore[no-untyped-def]
                 wall_velocity, wall_fluid_tension, params):
-    """(p_g, v_g); params = (no_slip flag, hydrostatic flag, g padded to three components, no_suction flag)."""
-    no_slip = params[0] > 0.0
+    """(p_g, v_g)."""
+    no_slip = params.no_slip > 0.0
     v_g = (_ghost_velocity(i, 0, mirror_map, mirror_weight, mirror_velocity, wall_velocity, no_slip),
            _ghost_velocity(i, 1, mirror_map, mirror_weight, mirror_velocity, wall_velocity, no_slip),
            _ghost_velocity(i, 2, mirror_map, mirror_weight, mirror_velocity, wall_velocity, no_slip))
     p_g = 0.0
     if mirror_weight[i] > 0.0:
         p_g = mirror_pressure[i] / mirror_weight[i]
-        if params[1] > 0.0:
+        if params.hydrostatic > 0.0:
+            gravity = (params.gx, params.gy, params.gz)
             body_force = 0.0
             for d in range(x.shape[1]):
-                body_force += params[2 + d] * (x[i, d] - mirror_x[i, d])
+                body_force += gravity[d] * (x[i, d] - mirror_x[i, d])
             p_g += mirror_density[i] / mirror_weight[i] * body_force
-    return floored(p_g, i, wall_fluid_tension, params[5] > 0.0), v_g
+    return floored(p_g, i, wall_fluid_tension, params.no_suction > 0.0), v_g
 
 
 class MirrorGhostParameters(NoSuction):
@@ -124,6 +125,18 @@ class MirrorGhostParameters(NoSuction):
         "mirrored", json_schema_extra={"unit": "-"},
         description="mirrored: p_g = p(x_m) (Randles & Libersky 1996); hydrostatic: plus "
                     "rho(x_m) g . (x_g - x_m), the body-force term (Marrone et al. 2011)")
+
+
+class MirrorGhostRuntime(NamedTuple):
+    no_slip: float
+    """1.0 for ``slip: no_slip``, 0.0 for free slip."""
+    hydrostatic: float
+    """1.0 for ``pressure: hydrostatic`` (the ghost adds rho g . (x_g - x_m)), 0.0 not to."""
+    gx: float
+    gy: float
+    gz: float
+    """The body acceleration g, padded with zeros to three components."""
+    no_suction: float
 
 
 class MirrorGhost(BoundaryPlugin):
@@ -153,10 +166,10 @@ class MirrorGhost(BoundaryPlugin):
             self.params.tension_field(),  # type: ignore[attr-defined]
         ]
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
+    def runtime_parameters(self, ctx: SceneContext) -> MirrorGhostRuntime:
         no_slip = float(self.params.slip == "no_slip")  # type: ignore[attr-defined]
         hydrostatic = float(self.params.pressure == "hydrostatic")  # type: ignore[attr-defined]
-        return (no_slip, hydrostatic, *(list(ctx.gravity) + [0.0, 0.0, 0.0])[:3], float(self.params.no_suction))  # type: ignore[attr-defined]
+        return MirrorGhostRuntime(no_slip, hydrostatic, *ctx.gravity_xyz, float(self.params.no_suction))  # type: ignore[attr-defined]
 
     def check_plugins(self, plugins: dict[str, Plugin]) -> None:
         eos = plugins["eos"]

@@ -38,6 +38,8 @@ past the wall's surface before the wall's pressure stops it; at 0.3 c0 it turns 
 """
 from __future__ import annotations
 
+from typing import NamedTuple
+
 from numba import njit
 
 from sphfw.sdk import (
@@ -98,14 +100,22 @@ def _extrapolated(i, x, mirror_x, h, moments, rhs, fallback, lowest):  # type: i
 
 @njit
 def extrapolated_density(i, x, mirror_x, h, ghost_moments, ghost_rhs, params):  # type: ignore[no-untyped-def]
-    """rho_b; params = (rho0, lowest density, lowest pressure)."""
-    return (_extrapolated(i, x, mirror_x, h, ghost_moments, ghost_rhs, params[0], params[1]),)
+    """rho_b."""
+    return (_extrapolated(i, x, mirror_x, h, ghost_moments, ghost_rhs, params.rho0, params.lowest_density),)
 
 
 @njit
 def extrapolated_pressure(i, x, mirror_x, h, ghost_moments, ghost_rhs, params):  # type: ignore[no-untyped-def]
-    """p_b (an EOS that evolves p: EDAC); params = (rho0, lowest density, lowest pressure)."""
-    return (_extrapolated(i, x, mirror_x, h, ghost_moments, ghost_rhs, 0.0, params[2]),)
+    """p_b (an EOS that evolves p: EDAC)."""
+    return (_extrapolated(i, x, mirror_x, h, ghost_moments, ghost_rhs, 0.0, params.lowest_pressure),)
+
+
+class ModifiedDynamicRuntime(NamedTuple):
+    rho0: float
+    """The density where the extrapolation fails (too few fluid neighbours)."""
+    lowest_density: float
+    lowest_pressure: float
+    """The floors of the extrapolated value (rho0 and 0 with ``no_suction``)."""
 
 
 class ModifiedDynamic(DynamicParticles):
@@ -135,10 +145,10 @@ class ModifiedDynamic(DynamicParticles):
             FieldSpec("ghost_rhs", ("dim+1",), "sum_f m_f (W, h grad W), or sum_f p_f V_f (W, h grad W), at the ghost node"),
         ]
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
+    def runtime_parameters(self, ctx: SceneContext) -> ModifiedDynamicRuntime:
         if self.params.no_suction:  # type: ignore[attr-defined]
-            return (ctx.rho0, ctx.rho0, 0.0)
-        return (ctx.rho0, 0.0, -1.0e300)
+            return ModifiedDynamicRuntime(ctx.rho0, ctx.rho0, 0.0)
+        return ModifiedDynamicRuntime(ctx.rho0, 0.0, -1.0e300)
 
     def check_plugins(self, plugins: dict[str, Plugin]) -> None:
         eos = plugins["eos"]

@@ -24,6 +24,8 @@ speed (4 g H, not the default g D) to leak nothing.
 """
 from __future__ import annotations
 
+from typing import NamedTuple
+
 from numba import njit
 from pydantic import Field
 
@@ -40,7 +42,7 @@ def wendland_c4_1d(q):  # type: ignore[no-untyped-def]
 
 @njit(inline="always")
 def acceleration(i, j, r, w, xij, vij, gradw, m, h, params):  # type: ignore[no-untyped-def]
-    strength_over_beta = params[0]
+    strength_over_beta = params.strength_over_beta
     if r == 0.0:  # coincident particles have no direction to push along
         return 0.0, 0.0, 0.0
     mass_factor = 2.0 * m[j] / (m[i] + m[j])
@@ -52,6 +54,11 @@ class MonaghanKajtarParameters(Parameters):
                                    description="K (m^2/s^2); default g D with D the fluid height")
     spacing_ratio: float = Field(3.0, ge=1.0, le=8.0, json_schema_extra={"unit": "1"},
                                  description="beta = dx / (wall particle spacing)")
+
+
+class MonaghanKajtarRuntime(NamedTuple):
+    strength_over_beta: float
+    """K / beta"""
 
 
 class MonaghanKajtar(BoundaryPlugin):
@@ -66,10 +73,9 @@ class MonaghanKajtar(BoundaryPlugin):
     def wall_layout(self) -> WallLayout:
         return WallLayout(spacing_ratio=float(self.params.spacing_ratio), first_row="on_boundary", layers=1)  # type: ignore[attr-defined]
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        """(K / beta)."""
+    def runtime_parameters(self, ctx: SceneContext) -> MonaghanKajtarRuntime:
         p = self.params
         g = sum(component * component for component in ctx.gravity) ** 0.5
         default = g * ctx.fluid_height if g > 0.0 else ctx.sound_speed**2 / 200.0
         strength = p.strength if p.strength is not None else default  # type: ignore[attr-defined]
-        return (float(strength) / float(p.spacing_ratio),)  # type: ignore[attr-defined]
+        return MonaghanKajtarRuntime(float(strength) / float(p.spacing_ratio))  # type: ignore[attr-defined]

@@ -17,6 +17,8 @@ below while the column bounces on the force; impermeable (no leak in the tank or
 """
 from __future__ import annotations
 
+from typing import NamedTuple
+
 from numba import njit
 from pydantic import Field, model_validator
 
@@ -25,7 +27,7 @@ from sphfw.sdk import BoundaryPlugin, Parameters, SceneContext, Term
 
 @njit(inline="always")
 def acceleration(i, j, r, w, xij, vij, gradw, params):  # type: ignore[no-untyped-def]
-    strength, r0, n1, n2 = params
+    strength, r0, n1, n2 = params.strength, params.r0, params.n1, params.n2
     if r >= r0 or r == 0.0:  # coincident particles have no direction to push along
         return 0.0, 0.0, 0.0
     ratio = r0 / r
@@ -59,8 +61,16 @@ class MonaghanRepulsive(BoundaryPlugin):
         return repulsive_parameters(self.params, ctx, default_r0=ctx.dx)  # type: ignore[arg-type]
 
 
-def repulsive_parameters(p: MonaghanRepulsiveParameters, ctx: SceneContext, default_r0: float) -> tuple[float, ...]:
+class RepulsiveRuntime(NamedTuple):
+    strength: float
+    """D (m^2/s^2)"""
+    r0: float
+    n1: float
+    n2: float
+
+
+def repulsive_parameters(p: MonaghanRepulsiveParameters, ctx: SceneContext, default_r0: float) -> RepulsiveRuntime:
     """(D, r0, n1, n2) of the force, D defaulting to c0^2/40."""
     strength = p.strength if p.strength is not None else ctx.sound_speed**2 / 40.0
     r0 = p.r0 if p.r0 is not None else default_r0
-    return (strength, r0, p.n1, p.n2)
+    return RepulsiveRuntime(strength, r0, p.n1, p.n2)

@@ -29,7 +29,6 @@ from numba import njit
 from sphfw.sdk import (
     FLUID,
     FieldSpec,
-    SceneContext,
     Term,
     dot,
     outer,
@@ -64,7 +63,7 @@ def renormalised_gradient(i, density_moments, density_raw_gradient, params):  # 
 
 @njit(inline="always")
 def density_diffusion(i, j, r, w, xij, vij, gradw, rho, m, h, kind, density_gradient, params):  # type: ignore[no-untyped-def]
-    delta, c0 = params[0], params[1]
+    delta, c0 = params.delta, params.c0
     if kind[i] != FLUID or kind[j] != FLUID or r <= 0.0:  # coincident particles: gradw = 0
         return 0.0
     # 2 (rho_j - rho_i) x_ji . gradw / r^2 with x_ji = -x_ij
@@ -95,6 +94,3 @@ class Antuono(MolteniColagrossi):
             FieldSpec("density_raw_gradient", ("dim",), "sum_j (rho_j - rho_i) grad_i W_ij V_j"),
             FieldSpec("density_gradient", ("dim",), "renormalised density gradient <grad rho>^L"),
         ]
-
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        return (float(self.params.delta), float(ctx.sound_speed))  # type: ignore[attr-defined]

@@ -33,7 +33,7 @@ particles with a wall neighbour). In a scene of several materials rho0 and c0 ar
 """
 from __future__ import annotations
 
-from typing import ClassVar
+from typing import ClassVar, NamedTuple
 
 from numba import njit
 
@@ -44,18 +44,27 @@ from .molteni_colagrossi import MolteniColagrossi
 
 @njit(inline="always")
 def density_diffusion(i, j, r, w, xij, vij, gradw, rho, m, h, kind, params):  # type: ignore[no-untyped-def]
-    delta = params[0]
-    c0 = params[1]
-    rho0 = params[2]
+    delta, c0, rho0 = params.delta, params.c0, params.rho0
+    gravity = (params.gx, params.gy, params.gz)
     if kind[i] != FLUID or kind[j] != FLUID or r <= 0.0:  # coincident particles: gradw = 0
         return 0.0
     g_dot_xij = 0.0
     for k in range(len(xij)):
-        g_dot_xij += params[3 + k] * xij[k]
+        g_dot_xij += gravity[k] * xij[k]
     # rho^T_ji - rho^H_ji with x_ji = -x_ij, times -1 from x_ji . gradw = -x_ij . gradw
     excess_ij = (rho[i] - rho[j]) - rho0 * g_dot_xij / (c0 * c0)
     psi_dot_gradw = 2.0 * excess_ij * dot(xij, gradw) / (r * r)
     return delta * 0.5 * (h[i] + h[j]) * c0 * psi_dot_gradw * m[j] / rho[j]
+
+
+class FourtakasRuntime(NamedTuple):
+    delta: float
+    c0: float
+    rho0: float
+    gx: float
+    gy: float
+    gz: float
+    """The body acceleration g, padded with zeros to three components"""
 
 
 class Fourtakas(MolteniColagrossi):
@@ -65,7 +74,5 @@ class Fourtakas(MolteniColagrossi):
     def terms(self) -> list[Term]:
         return [Term(stage="force", func=density_diffusion, reads=("rho", "m", "h", "kind"), target="drho", within_material=True)]
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        gravity = tuple(float(g) for g in ctx.gravity) or (0.0,) * ctx.dimension
-        delta = float(self.params.delta)  # type: ignore[attr-defined]
-        return (delta, float(ctx.sound_speed), float(ctx.rho0), *gravity)
+    def runtime_parameters(self, ctx: SceneContext) -> FourtakasRuntime:
+        return FourtakasRuntime(self.params.delta, ctx.sound_speed, ctx.rho0, *ctx.gravity_xyz)  # type: ignore[attr-defined]

@@ -25,7 +25,7 @@ Needs a density rate to add to: ``density: continuity`` (summation density is re
 """
 from __future__ import annotations
 
-from typing import ClassVar
+from typing import ClassVar, NamedTuple
 
 from numba import njit
 from pydantic import Field
@@ -45,7 +45,7 @@ from .._density_rate import check_density_rate
 
 @njit(inline="always")
 def density_diffusion(i, j, r, w, xij, vij, gradw, rho, m, h, kind, params):  # type: ignore[no-untyped-def]
-    delta, c0 = params
+    delta, c0 = params.delta, params.c0
     if kind[i] != FLUID or kind[j] != FLUID or r <= 0.0:  # coincident particles: gradw = 0
         return 0.0
     # psi_ij . grad_i W_ij with x_ji = -x_ij: 2 (rho_j - rho_i) x_ji . gradw / r^2
@@ -58,6 +58,11 @@ class DensityDiffusionParameters(Parameters):
                          description="dimensionless diffusion coefficient (0.1 usual)")
 
 
+class DensityDiffusionRuntime(NamedTuple):
+    delta: float
+    c0: float
+
+
 class MolteniColagrossi(DensityDiffusionPlugin):
     __doc__ = __doc__
     Parameters = DensityDiffusionParameters
@@ -67,7 +72,7 @@ class MolteniColagrossi(DensityDiffusionPlugin):
         return [Term(stage="force", func=density_diffusion, reads=("rho", "m", "h", "kind"), target="drho", within_material=True)]
 
     def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        return (float(self.params.delta), float(ctx.sound_speed))  # type: ignore[attr-defined]
+        return DensityDiffusionRuntime(self.params.delta, ctx.sound_speed)  # type: ignore[attr-defined]
 
     def check_plugins(self, plugins: dict[str, Plugin]) -> None:
         check_density_rate(plugins, self.family, self.name, "adds to the density rate")

@@ -5,6 +5,7 @@ Menikoff & Plohr 1989, eq 2.9), with c^2 = gamma (p + p_inf) / rho.
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
@@ -16,9 +17,14 @@ from ._energy_eos import EnergyEOS
 
 @njit(inline="always")
 def pressure_and_sound_speed(i, rho, e, params):  # type: ignore[no-untyped-def]
-    gamma, p_inf = params
+    gamma, p_inf = params.gamma, params.p_inf
     p = (gamma - 1.0) * rho[i] * e[i] - gamma * p_inf
     return p, math.sqrt(max(gamma * (p + p_inf) / rho[i], 0.0))
+
+
+class GasRuntime(NamedTuple):
+    gamma: float
+    p_inf: float
 
 
 class GasEOS(EnergyEOS):
@@ -33,8 +39,8 @@ class GasEOS(EnergyEOS):
     def gamma(self) -> float:
         return float(self.params.gamma)  # type: ignore[attr-defined]
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        return (self.gamma, self.stiffening())
+    def runtime_parameters(self, ctx: SceneContext) -> GasRuntime:
+        return GasRuntime(self.gamma, self.stiffening())
 
     def reference_parts(self, rho: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return np.full_like(rho, -self.gamma * self.stiffening()), (self.gamma - 1.0) * rho

@@ -13,6 +13,8 @@ their pressure like fluid particles (dynamic walls).
 """
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 from numba import njit
 from pydantic import Field
@@ -24,12 +26,12 @@ from ._weakly_compressible import WeaklyCompressibleEOS
 
 @njit(inline="always")
 def constant_sound_speed(i, params):  # type: ignore[no-untyped-def]
-    return (params[0],)
+    return (params.c0,)
 
 
 @njit(inline="always")
 def pressure_rate(i, j, r, w, xij, vij, gradw, rho, p, m, h, params):  # type: ignore[no-untyped-def]
-    c0, damping = params
+    c0, damping = params.c0, params.damping
     hij = 0.5 * (h[i] + h[j])
     volume = m[j] / rho[j]
     compression = rho[i] * c0 * c0 * volume * dot(vij, gradw)
@@ -40,7 +42,7 @@ def pressure_rate(i, j, r, w, xij, vij, gradw, rho, p, m, h, params):  # type: i
 @njit(inline="always")
 def wall_state(i, p, rho, params):  # type: ignore[no-untyped-def]
     """EDAC's density does not follow its pressure: a wall keeps its density and c0."""
-    return p[i], rho[i], params[0]
+    return p[i], rho[i], params.c0
 
 
 class EDACParameters(Parameters):
@@ -48,6 +50,12 @@ class EDACParameters(Parameters):
                                 description="artificial sound speed (m/s); default 10 sqrt(2 g H)")
     alpha: float = Field(0.5, gt=0.0, le=5.0, json_schema_extra={"unit": "1"},
                          description="alpha_e of the damping viscosity nu_e = alpha_e h c0 / 8")
+
+
+class EDACRuntime(NamedTuple):
+    c0: float
+    damping: float
+    """nu_e = alpha_e h c0 / 8"""
 
 
 class EDAC(WeaklyCompressibleEOS):
@@ -66,9 +74,9 @@ class EDAC(WeaklyCompressibleEOS):
 
     wall_state = staticmethod(wall_state)
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
+    def runtime_parameters(self, ctx: SceneContext) -> EDACRuntime:
         c0 = ctx.sound_speed
-        return (c0, self.params.alpha * ctx.h * c0 / 8.0)  # type: ignore[attr-defined]
+        return EDACRuntime(c0, self.params.alpha * ctx.h * c0 / 8.0)  # type: ignore[attr-defined]
 
     def density_for_pressure(self, p: np.ndarray, ctx: SceneContext) -> np.ndarray:
         return ctx.rho0 + p / ctx.sound_speed**2

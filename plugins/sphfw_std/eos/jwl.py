@@ -25,6 +25,7 @@ everywhere (it bounds the time step before the front arrives).
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
@@ -38,8 +39,8 @@ from ._energy_eos import EnergyEOS
 @njit(inline="always")
 def cold_pressure(rho, params):  # type: ignore[no-untyped-def]
     """The two exponential terms of p and their slope (dp/drho at fixed e, without omega e) at the
-    density rho; params begin with (A, B, R1, R2, omega, rho_ref)."""
-    a, b, r1, r2, omega, rho_ref = params[0], params[1], params[2], params[3], params[4], params[5]
+    density rho; params has (at least) the fields of ``JWLRuntime``."""
+    a, b, r1, r2, omega, rho_ref = params.a, params.b, params.r1, params.r2, params.omega, params.rho_ref
     eta = rho / rho_ref
     exp1 = math.exp(-r1 / eta)
     exp2 = math.exp(-r2 / eta)
@@ -51,8 +52,8 @@ def cold_pressure(rho, params):  # type: ignore[no-untyped-def]
 
 @njit(inline="always")
 def jwl_state(i, rho, e, params):  # type: ignore[no-untyped-def]
-    """(p, c); params begin with (A, B, R1, R2, omega, rho_ref)."""
-    omega = params[4]
+    """(p, c); params has (at least) the fields of ``JWLRuntime``."""
+    omega = params.omega
     cold, cold_slope = cold_pressure(rho[i], params)
     p = cold + omega * rho[i] * e[i]
     return p, math.sqrt(max(cold_slope + omega * e[i] + omega * p / rho[i], 0.0))
@@ -60,13 +61,40 @@ def jwl_state(i, rho, e, params):  # type: ignore[no-untyped-def]
 
 @njit
 def jwl_detonation_state(i, rho, e, x, params):  # type: ignore[no-untyped-def]
-    """(F p_JWL, c_JWL); params = the six JWL constants, the origin (3 entries), D, then the time."""
+    """(F p_JWL, c_JWL)."""
     p, c = jwl_state(i, rho, e, params)
+    origin = (params.origin_x, params.origin_y, params.origin_z)
     distance2 = 0.0
     for d in range(x.shape[1]):
-        distance2 += (x[i, d] - params[6 + d]) ** 2
-    front = params[9] * params[10]
+        distance2 += (x[i, d] - origin[d]) ** 2
+    front = params.detonation_speed * params.time
     return (p if distance2 <= front * front else 0.0), c
+
+
+class JWLRuntime(NamedTuple):
+    a: float
+    b: float
+    r1: float
+    r2: float
+    omega: float
+    rho_ref: float
+
+
+class JWLDetonationRuntime(NamedTuple):
+    """``JWLRuntime``'s constants, then the programmed detonation's."""
+
+    a: float
+    b: float
+    r1: float
+    r2: float
+    omega: float
+    rho_ref: float
+    origin_x: float
+    origin_y: float
+    origin_z: float
+    detonation_speed: float
+    time: float = 0.0
+    """The simulated time (the evaluator fills it in)"""
 
 
 class JWLParameters(Parameters):
@@ -95,24 +123,25 @@ class JWL(EnergyEOS):
     state = staticmethod(jwl_state)
 
     @property
-    def uses_time(self) -> bool:  # type: ignore[override]
+    def detonates(self) -> bool:
+        """Whether a programmed detonation front turns the explosive into products."""
         return self.params.detonation_origin is not None  # type: ignore[attr-defined]
 
     @property
     def needs_initial_pressure(self) -> bool:
-        return not self.uses_time
+        return not self.detonates
 
     def terms(self) -> list[Term]:
-        if not self.uses_time:
+        if not self.detonates:
             return super().terms()
         return [Term(stage="particle", func=jwl_detonation_state, reads=("rho", "e", "x"), writes=("p", "c"))]
 
-    def constants(self) -> tuple[float, ...]:
+    def constants(self) -> JWLRuntime:
         """(A, B, R1, R2, omega, rho_ref), the run-time parameters of ``jwl_state``."""
         p = self.params
-        return (p.a, p.b, p.r1, p.r2, p.omega, p.reference_density)  # type: ignore[attr-defined]
+        return JWLRuntime(p.a, p.b, p.r1, p.r2, p.omega, p.reference_density)  # type: ignore[attr-defined]
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
+    def runtime_parameters(self, ctx: SceneContext) -> JWLRuntime | JWLDetonationRuntime:
         p = self.params
         if p.detonation_origin is None:  # type: ignore[attr-defined]
             return self.constants()
@@ -120,11 +149,11 @@ class JWL(EnergyEOS):
             raise ConfigError(f"physics.eos.detonation_origin: needs {ctx.dimension} coordinates "
                               f"(got {p.detonation_origin})")  # type: ignore[attr-defined]
         origin = [*p.detonation_origin, 0.0, 0.0][:3]  # type: ignore[attr-defined]
-        return (*self.constants(), *origin, p.detonation_speed)  # type: ignore[attr-defined]
+        return JWLDetonationRuntime(*self.constants(), *origin, p.detonation_speed)  # type: ignore[attr-defined]
 
     def start(self, fields: dict[str, np.ndarray], ctx: SceneContext) -> None:
         """With a programmed detonation, every fluid particle is unreacted explosive holding E0."""
-        if self.uses_time:
+        if self.detonates:
             fluid = fields["kind"] == FLUID
             fields["e"][fluid] = self.initial_state(fields["rho"][fluid], fields["p"][fluid], ctx)[1]
 
@@ -138,4 +167,4 @@ class JWL(EnergyEOS):
     def reference_parts(self, rho: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         constants = self.constants()
         cold = np.array([cold_pressure.py_func(value, constants)[0] for value in rho])
-        return cold, constants[4] * rho
+        return cold, constants.omega * rho

@@ -4,6 +4,8 @@ p = c0^2 (rho - rho0) + p_b, constant sound speed c = c0. Default c0 = 10 sqrt(2
 """
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 from numba import njit
 
@@ -14,20 +16,27 @@ from ._weakly_compressible import WeaklyCompressibleEOS, WeaklyCompressibleParam
 
 @njit(inline="always")
 def pressure_and_sound_speed(i, rho, params):  # type: ignore[no-untyped-def]
-    rho0, c0, background, floor = params
-    return max(c0 * c0 * (rho[i] - rho0) + background, floor), c0
+    c0 = params.c0
+    return max(c0 * c0 * (rho[i] - params.rho0) + params.background, params.floor), c0
 
 
 @njit(inline="always")
 def wall_state(i, p, rho, params):  # type: ignore[no-untyped-def]
     """The linear law inverted at a given pressure, floored: rho = rho0 + (p - p_b) / c0^2."""
-    rho0, c0, background, floor = params
-    pressure = max(p[i], floor)
-    return pressure, rho0 + (pressure - background) / (c0 * c0), c0
+    c0 = params.c0
+    pressure = max(p[i], params.floor)
+    return pressure, params.rho0 + (pressure - params.background) / (c0 * c0), c0
 
 
 class LinearParameters(WeaklyCompressibleParameters):
     """c0 here is the constant sound speed (m/s)."""
+
+
+class LinearRuntime(NamedTuple):
+    rho0: float
+    c0: float
+    background: float
+    floor: float
 
 
 class Linear(WeaklyCompressibleEOS):
@@ -43,5 +52,5 @@ class Linear(WeaklyCompressibleEOS):
 
     wall_state = staticmethod(wall_state)
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        return (ctx.rho0, ctx.sound_speed, *self.shared_parameters())
+    def runtime_parameters(self, ctx: SceneContext) -> LinearRuntime:
+        return LinearRuntime(ctx.rho0, ctx.sound_speed, *self.shared_parameters())

@@ -23,6 +23,7 @@ some with higher-order terms in u_p); set them from the Hugoniot data you trust.
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
@@ -35,8 +36,8 @@ from ._energy_eos import EnergyEOS
 
 @njit(inline="always")
 def reference_curve(rho, params):  # type: ignore[no-untyped-def]
-    """(p_ref, dp_ref / drho) at the density rho; params = (C, S, Gamma0, rho_ref)."""
-    sound, slope, gruneisen, rho_ref = params
+    """(p_ref, dp_ref / drho) at the density rho."""
+    sound, slope, gruneisen, rho_ref = params.sound_speed, params.hugoniot_slope, params.gruneisen, params.rho_ref
     mu = rho / rho_ref - 1.0
     bulk = rho_ref * sound * sound
     if mu < 0.0:
@@ -51,7 +52,7 @@ def reference_curve(rho, params):  # type: ignore[no-untyped-def]
 
 @njit(inline="always")
 def mie_gruneisen_state(i, rho, e, params):  # type: ignore[no-untyped-def]
-    gruneisen_rho = params[2] * params[3]
+    gruneisen_rho = params.gruneisen * params.rho_ref
     p_ref, p_ref_slope = reference_curve(rho[i], params)
     p = p_ref + gruneisen_rho * e[i]
     return p, math.sqrt(max(p_ref_slope + gruneisen_rho * p / (rho[i] * rho[i]), 0.0))
@@ -68,20 +69,30 @@ class MieGruneisenParameters(Parameters):
                                      description="rho_ref, the density at rest (p = 0, e = 0)")
 
 
+class MieGruneisenRuntime(NamedTuple):
+    sound_speed: float
+    """C"""
+    hugoniot_slope: float
+    """S"""
+    gruneisen: float
+    """Gamma0"""
+    rho_ref: float
+
+
 class MieGruneisen(EnergyEOS):
     __doc__ = __doc__
     Parameters = MieGruneisenParameters
     state = staticmethod(mie_gruneisen_state)
 
-    def constants(self) -> tuple[float, ...]:
+    def constants(self) -> MieGruneisenRuntime:
         """(C, S, Gamma0, rho_ref), the run-time parameters of ``mie_gruneisen_state``."""
         p = self.params
-        return (p.sound_speed, p.hugoniot_slope, p.gruneisen, p.reference_density)  # type: ignore[attr-defined]
+        return MieGruneisenRuntime(p.sound_speed, p.hugoniot_slope, p.gruneisen, p.reference_density)  # type: ignore[attr-defined]
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
+    def runtime_parameters(self, ctx: SceneContext) -> MieGruneisenRuntime:
         return self.constants()
 
     def reference_parts(self, rho: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         constants = self.constants()
         reference = np.array([reference_curve.py_func(value, constants)[0] for value in rho])
-        return reference, np.full_like(rho, constants[2] * constants[3])
+        return reference, np.full_like(rho, constants.gruneisen * constants.rho_ref)

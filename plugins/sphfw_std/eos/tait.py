@@ -6,6 +6,8 @@ number near 0.1 and density variations near 1 % for a fluid of height H (Monagha
 """
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 from numba import njit
 from pydantic import Field
@@ -17,25 +19,33 @@ from ._weakly_compressible import WeaklyCompressibleEOS, WeaklyCompressibleParam
 
 @njit(inline="always")
 def pressure_and_sound_speed(i, rho, params):  # type: ignore[no-untyped-def]
-    rho0, c0, gamma, background, floor = params
+    rho0, c0, gamma = params.rho0, params.c0, params.gamma
     ratio = rho[i] / rho0
     b = c0 * c0 * rho0 / gamma
-    return max(b * (ratio**gamma - 1.0) + background, floor), c0 * ratio ** (0.5 * (gamma - 1.0))
+    return max(b * (ratio**gamma - 1.0) + params.background, params.floor), c0 * ratio ** (0.5 * (gamma - 1.0))
 
 
 @njit(inline="always")
 def wall_state(i, p, rho, params):  # type: ignore[no-untyped-def]
     """The Tait law inverted at a given pressure, floored: rho = rho0 ((p - p_b) / B + 1)^(1/gamma)
     (a pressure below -B + p_b, where the density would vanish, gives rho = 0)."""
-    rho0, c0, gamma, background, floor = params
-    pressure = max(p[i], floor)
+    rho0, c0, gamma = params.rho0, params.c0, params.gamma
+    pressure = max(p[i], params.floor)
     b = c0 * c0 * rho0 / gamma
-    ratio = max((pressure - background) / b + 1.0, 0.0) ** (1.0 / gamma)
+    ratio = max((pressure - params.background) / b + 1.0, 0.0) ** (1.0 / gamma)
     return pressure, rho0 * ratio, c0 * ratio ** (0.5 * (gamma - 1.0))
 
 
 class TaitParameters(WeaklyCompressibleParameters):
     gamma: float = Field(7.0, ge=1.0, le=10.0, json_schema_extra={"unit": "1"}, description="polytropic exponent")
+
+
+class TaitRuntime(NamedTuple):
+    rho0: float
+    c0: float
+    gamma: float
+    background: float
+    floor: float
 
 
 class Tait(WeaklyCompressibleEOS):
@@ -53,5 +63,5 @@ class Tait(WeaklyCompressibleEOS):
 
     wall_state = staticmethod(wall_state)
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        return (ctx.rho0, ctx.sound_speed, self.params.gamma, *self.shared_parameters())  # type: ignore[attr-defined]
+    def runtime_parameters(self, ctx: SceneContext) -> TaitRuntime:
+        return TaitRuntime(ctx.rho0, ctx.sound_speed, self.params.gamma, *self.shared_parameters())  # type: ignore[attr-defined]

@@ -10,6 +10,8 @@ diffusive time-step condition. Wall particles keep their energy.
 """
 from __future__ import annotations
 
+from typing import NamedTuple
+
 from numba import njit
 from pydantic import Field
 
@@ -29,10 +31,9 @@ from sphfw.sdk import (
 def conduction(i, j, r, w, xij, vij, gradw, rho, m, h, e, kind, params):  # type: ignore[no-untyped-def]
     if kind[i] != FLUID or kind[j] != FLUID:
         return 0.0
-    conductivity, specific_heat = params
     hij = 0.5 * (h[i] + h[j])
-    temperature_difference = (e[i] - e[j]) / specific_heat
-    return (2.0 * conductivity * m[j] / (rho[i] * rho[j]) * temperature_difference
+    temperature_difference = (e[i] - e[j]) / params.specific_heat
+    return (2.0 * params.conductivity * m[j] / (rho[i] * rho[j]) * temperature_difference
             * dot(xij, gradw) / (r * r + 0.01 * hij * hij))
 
 
@@ -43,6 +44,11 @@ class ClearyMonaghanParameters(Parameters):
                                  description="specific heat c_v (J/(kg K)), T = e / c_v")
 
 
+class ClearyMonaghanRuntime(NamedTuple):
+    conductivity: float
+    specific_heat: float
+
+
 class ClearyMonaghan(HeatConductionPlugin):
     __doc__ = __doc__
     Parameters = ClearyMonaghanParameters
@@ -51,8 +57,8 @@ class ClearyMonaghan(HeatConductionPlugin):
         return [Term(stage="force", func=conduction, reads=("rho", "m", "h", "e", "kind"), target="de",
                      requires=("e",))]
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        return (self.params.conductivity, self.params.specific_heat)  # type: ignore[attr-defined]
+    def runtime_parameters(self, ctx: SceneContext) -> ClearyMonaghanRuntime:
+        return ClearyMonaghanRuntime(self.params.conductivity, self.params.specific_heat)  # type: ignore[attr-defined]
 
     def diffusivity(self, ctx: SceneContext) -> float:
         return float(self.params.conductivity / (ctx.rho0 * self.params.specific_heat))  # type: ignore[attr-defined]

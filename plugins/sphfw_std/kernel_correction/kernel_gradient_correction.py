@@ -30,7 +30,7 @@ into a Monaghan-Kajtar wall within 150 steps of the resting tank).
 """
 from __future__ import annotations
 
-from typing import Literal
+from typing import Literal, NamedTuple
 
 import numpy as np
 from numba import njit
@@ -89,8 +89,12 @@ def inverse(i, kernel_moments, params):  # type: ignore[no-untyped-def]
 @njit(inline="always")
 def corrected_gradient(i, j, r, w, xij, vij, gradw, kernel_correction, params):  # type: ignore[no-untyped-def]
     """(w_i L_i + w_j L_j) grad_i W_ij with w_j = 0 (particle form) or 1/2 (symmetric form)."""
-    weight_j = params[0]
-    return pair_matrix_product(kernel_correction, i, j, 1.0 - weight_j, weight_j, gradw)
+    return pair_matrix_product(kernel_correction, i, j, 1.0 - params.weight_j, params.weight_j, gradw)
+
+
+class KernelGradientCorrectionRuntime(NamedTuple):
+    weight_j: float
+    """The weight of L_j in the pair's matrix: 0 (particle form) or 1/2 (symmetric form)"""
 
 
 class KernelGradientCorrectionParameters(Parameters):
@@ -125,6 +129,5 @@ class KernelGradientCorrection(KernelCorrectionPlugin):
                               f"kernel sums; the boundary {type(boundary).__name__} acts through forces only, and "
                               "next to such walls the correction pushes fluid into them")
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        """(weight of L_j in the pair's matrix)."""
-        return (0.5 if self.params.form == "symmetric" else 0.0,)  # type: ignore[attr-defined]
+    def runtime_parameters(self, ctx: SceneContext) -> KernelGradientCorrectionRuntime:
+        return KernelGradientCorrectionRuntime(0.5 if self.params.form == "symmetric" else 0.0)  # type: ignore[attr-defined]

@@ -26,6 +26,7 @@ for flows without a free surface (Lind et al. remove the normal component at the
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 from numba import njit
 from pydantic import Field
@@ -57,18 +58,27 @@ class ParticleShiftingParameters(Parameters):
                                                "carries follows the flow field to where it is shifted")
 
 
+class ParticleShiftingRuntime(NamedTuple):
+    coefficient: float
+    tensile_weight: float
+    tensile_exponent: float
+    w_dx: float
+    """W(dx, h), the kernel at the initial spacing"""
+    reference_speed: float
+    """U, or 0 for each particle's own speed"""
+
+
 @njit(inline="always")
 def _shift_coefficient(i, j, w, v, rho, m, h, params):  # type: ignore[no-untyped-def]
     """a of the pair's contribution a grad_i W_ij to the shifting velocity of i."""
-    coefficient, tensile_weight, tensile_exponent, w_dx, reference_speed = params
-    speed = reference_speed
+    speed = params.reference_speed
     if speed == 0.0:
         speed2 = 0.0
         for d in range(v.shape[1]):
             speed2 += v[i, d] * v[i, d]
         speed = math.sqrt(speed2)
-    weight = 1.0 + tensile_weight * (w / w_dx) ** tensile_exponent
-    return -coefficient * h[i] * speed * m[j] / rho[j] * weight
+    weight = 1.0 + params.tensile_weight * (w / params.w_dx) ** params.tensile_exponent
+    return -params.coefficient * h[i] * speed * m[j] / rho[j] * weight
 
 
 @njit(inline="always")
@@ -107,7 +117,7 @@ class ParticleShifting(PositionCorrectionPlugin):
             return []
         return [FieldSpec("shift_velocity", ("dim",), "delta u_i, the shifting velocity, for the velocity correction")]
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
+    def runtime_parameters(self, ctx: SceneContext) -> ParticleShiftingRuntime:
         p = self.params
         reference = float(p.reference_speed or 0.0)  # type: ignore[attr-defined]
-        return (float(p.coefficient), float(p.tensile_weight), float(p.tensile_exponent), ctx.kernel_at_dx, reference)  # type: ignore[attr-defined]
+        return ParticleShiftingRuntime(p.coefficient, p.tensile_weight, p.tensile_exponent, ctx.kernel_at_dx, reference)  # type: ignore[attr-defined]

@@ -15,7 +15,7 @@ discretisation of eq 10):
 dv_i/dt += (1 / m_i) sum_j (V_i^2 + V_j^2) (A_i + A_j)/2 . grad_i W_ij,   A = rho v ⊗ (v~ - v).
 
 In sphfw's terms the position rate is dx/dt = v + dx with dx_i = v~_i - v_i = dt/2 a~_i, so the
-plugin takes the step size (``uses_time_step``). Both sums run over fluid and wall neighbours
+plugin takes the step size (the ``dt`` field of its run-time parameters). Both sums run over fluid and wall neighbours
 (walls that take part in the sums count in the particle distribution); a~ is computed once in a
 neighbour pass for the stress term and again in the force pass for dx. Adami et al. take p_b
 as the reference pressure of their equation of state; the default here is rho0 c0^2. Usable
@@ -23,6 +23,8 @@ with any viscosity and pressure gradient; like particle shifting, meant for flow
 surface (at a surface the background pressure pushes particles out of the fluid).
 """
 from __future__ import annotations
+
+from typing import NamedTuple
 
 from numba import njit
 from pydantic import Field
@@ -44,11 +46,10 @@ from sphfw.sdk import (
 @njit(inline="always")
 def _push(i, j, rho, m, kind, params):  # type: ignore[no-untyped-def]
     """a with dt/2 a~_i = sum_j a grad_i W_ij (zero for a particle that does not move)."""
-    background_pressure, dt = params[0], params[-1]
     if kind[i] != FLUID:
         return 0.0
     vi, vj = m[i] / rho[i], m[j] / rho[j]
-    return -0.5 * dt * background_pressure / m[i] * (vi * vi + vj * vj)
+    return -0.5 * params.dt * params.background_pressure / m[i] * (vi * vi + vj * vj)
 
 
 @njit(inline="always")
@@ -79,10 +80,15 @@ class TransportVelocityParameters(Parameters):
                               description="add the divergence of A = rho v (v~ - v) to dv/dt (Adami et al.'s eq 10)")
 
 
+class TransportVelocityRuntime(NamedTuple):
+    background_pressure: float
+    dt: float = 0.0
+    """The step being taken (the evaluator fills it in)"""
+
+
 class TransportVelocity(PositionCorrectionPlugin):
     __doc__ = __doc__
     Parameters = TransportVelocityParameters
-    uses_time_step = True
 
     def terms(self) -> list[Term]:
         push = ("rho", "m", "kind")
@@ -101,7 +107,6 @@ class TransportVelocity(PositionCorrectionPlugin):
             return []
         return [FieldSpec("transport_offset", ("dim",), "v~ - v = dt/2 a~, the transport velocity's offset")]
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        """(p_b); the step size follows."""
+    def runtime_parameters(self, ctx: SceneContext) -> TransportVelocityRuntime:
         p_b = self.params.background_pressure  # type: ignore[attr-defined]
-        return (float(p_b if p_b is not None else ctx.rho0 * ctx.sound_speed**2),)
+        return TransportVelocityRuntime(float(p_b if p_b is not None else ctx.rho0 * ctx.sound_speed**2))

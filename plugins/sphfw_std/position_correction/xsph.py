@@ -12,6 +12,8 @@ velocity (zero, or a lid's).
 """
 from __future__ import annotations
 
+from typing import NamedTuple
+
 from numba import njit
 from pydantic import Field
 
@@ -28,7 +30,11 @@ class XSPHParameters(Parameters):
 @njit(inline="always")
 def position_rate(i, j, r, w, xij, vij, gradw, rho, m, params):  # type: ignore[no-untyped-def]
     # eps m_j / rho_ij (v_j - v_i) W_ij with v_j - v_i = -v_ij: the c coefficient of v_ij
-    return 0.0, 0.0, -params[0] * m[j] * w * inverse_mean_density(i, j, rho)
+    return 0.0, 0.0, -params.epsilon * m[j] * w * inverse_mean_density(i, j, rho)
+
+
+class XSPHRuntime(NamedTuple):
+    epsilon: float
 
 
 class XSPH(PositionCorrectionPlugin):
@@ -38,5 +44,5 @@ class XSPH(PositionCorrectionPlugin):
     def terms(self) -> list[Term]:
         return [Term(stage="force", func=position_rate, reads=("rho", "m"), target="dx", directions=("vij",))]
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        return (float(self.params.epsilon),)  # type: ignore[attr-defined]
+    def runtime_parameters(self, ctx: SceneContext) -> XSPHRuntime:
+        return XSPHRuntime(float(self.params.epsilon))  # type: ignore[attr-defined]

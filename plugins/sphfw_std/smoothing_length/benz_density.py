@@ -12,6 +12,8 @@ before the equation of state each evaluation; wall particles keep their h.
 """
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 from numba import njit
 
@@ -27,10 +29,15 @@ from ._pair_average import (
 
 @njit(inline="always")
 def smoothing_length(i, rho, m, h, h_max, kind, params):  # type: ignore[no-untyped-def]
-    h_factor, inverse_dimension = params
     if kind[i] != FLUID:
         return (h[i],)
-    return (min(h_factor * (m[i] / rho[i]) ** inverse_dimension, h_max[i]),)
+    return (min(params.h_factor * (m[i] / rho[i]) ** params.inverse_dimension, h_max[i]),)
+
+
+class BenzDensityRuntime(NamedTuple):
+    h_factor: float
+    """The kernel's h_factor (ctx.h = h_factor scene.dx)"""
+    inverse_dimension: float
 
 
 class BenzDensity(SmoothingLengthPlugin):
@@ -44,8 +51,8 @@ class BenzDensity(SmoothingLengthPlugin):
     def auxiliary_fields(self) -> list[FieldSpec]:
         return [h_max_field()]
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        return (ctx.h / ctx.dx, 1.0 / ctx.dimension)  # the kernel's h_factor: ctx.h = h_factor scene.dx
+    def runtime_parameters(self, ctx: SceneContext) -> BenzDensityRuntime:
+        return BenzDensityRuntime(ctx.h / ctx.dx, 1.0 / ctx.dimension)
 
     def start(self, fields: dict[str, np.ndarray], ctx: SceneContext) -> None:
         set_h_max(self.params, fields, ctx)  # type: ignore[arg-type]

@@ -9,6 +9,8 @@ each block's h_factor dx. Wall particles keep their h.
 """
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 from numba import njit
 
@@ -27,8 +29,11 @@ from ._pair_average import (
 def smoothing_length_rate(i, j, r, w, xij, vij, gradw, rho, m, h, kind, params):  # type: ignore[no-untyped-def]
     if kind[i] != FLUID:
         return 0.0
-    inverse_dimension = params[0]
-    return -h[i] * inverse_dimension / rho[i] * m[j] * dot(vij, gradw)
+    return -h[i] * params.inverse_dimension / rho[i] * m[j] * dot(vij, gradw)
+
+
+class ContinuityRuntime(NamedTuple):
+    inverse_dimension: float
 
 
 class Continuity(SmoothingLengthPlugin):
@@ -43,8 +48,8 @@ class Continuity(SmoothingLengthPlugin):
     def auxiliary_fields(self) -> list[FieldSpec]:
         return [h_max_field()]
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        return (1.0 / ctx.dimension,)
+    def runtime_parameters(self, ctx: SceneContext) -> ContinuityRuntime:
+        return ContinuityRuntime(1.0 / ctx.dimension)
 
     def start(self, fields: dict[str, np.ndarray], ctx: SceneContext) -> None:
         set_h_max(self.params, fields, ctx)  # type: ignore[arg-type]

@@ -13,6 +13,8 @@ kernel at the initial particle spacing of the scene. Defaults: n = 4, eps_neg = 
 """
 from __future__ import annotations
 
+from typing import NamedTuple
+
 from numba import njit
 from pydantic import Field
 
@@ -36,9 +38,17 @@ def _coefficient(p, rho, eps_neg, eps_pos):  # type: ignore[no-untyped-def]
 
 @njit(inline="always")
 def acceleration(i, j, r, w, xij, vij, gradw, rho, p, m, params):  # type: ignore[no-untyped-def]
-    exponent, eps_neg, eps_pos, w_dx = params[0], params[1], params[2], params[3]
+    eps_neg, eps_pos = params.epsilon_negative, params.epsilon_positive
     r_ij = _coefficient(p[i], rho[i], eps_neg, eps_pos) + _coefficient(p[j], rho[j], eps_neg, eps_pos)
-    return (-m[j] * r_ij * (w / w_dx) ** exponent, 0.0, 0.0)
+    return (-m[j] * r_ij * (w / params.w_dx) ** params.exponent, 0.0, 0.0)
+
+
+class MonaghanArtificialPressureRuntime(NamedTuple):
+    exponent: float
+    epsilon_negative: float
+    epsilon_positive: float
+    w_dx: float
+    """W(dx, h), the kernel at the initial spacing"""
 
 
 class MonaghanArtificialPressure(TensileCorrectionPlugin):
@@ -48,6 +58,6 @@ class MonaghanArtificialPressure(TensileCorrectionPlugin):
     def terms(self) -> list[Term]:
         return [Term(stage="force", func=acceleration, reads=("rho", "p", "m"), target="dv", directions=("gradw",))]
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
+    def runtime_parameters(self, ctx: SceneContext) -> MonaghanArtificialPressureRuntime:
         q = self.params
-        return (float(q.exponent), float(q.epsilon_negative), float(q.epsilon_positive), float(ctx.kernel_at_dx))  # type: ignore[attr-defined]
+        return MonaghanArtificialPressureRuntime(q.exponent, q.epsilon_negative, q.epsilon_positive, ctx.kernel_at_dx)  # type: ignore[attr-defined]

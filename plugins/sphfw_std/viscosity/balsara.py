@@ -38,8 +38,8 @@ def limiter(i, velocity_gradient, c, h, params):  # type: ignore[no-untyped-def]
 
 @njit(inline="always")
 def _limited_pressure(r, xij, vij, rho, c, h, i, j, balsara_limiter, params):  # type: ignore[no-untyped-def]
-    alpha, beta = params
-    return 0.5 * (balsara_limiter[i] + balsara_limiter[j]) * viscous_pressure(r, xij, vij, rho, c, h, i, j, alpha, beta)
+    return 0.5 * (balsara_limiter[i] + balsara_limiter[j]) * viscous_pressure(r, xij, vij, rho, c, h, i, j,
+                                                                              params.alpha, params.beta)
 
 
 @njit(inline="always")

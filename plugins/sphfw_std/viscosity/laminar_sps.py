@@ -19,6 +19,7 @@ resolution suits the scene (nu_t << c0 h).
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 from numba import njit
 from pydantic import Field
@@ -42,7 +43,7 @@ def _entry(g, k, d, eddy, isotropic):  # type: ignore[no-untyped-def]
 @njit
 def sps_stress(i, velocity_gradient, params):  # type: ignore[no-untyped-def]
     """tau_i / rho_i from the velocity gradient of particle i."""
-    smagorinsky, yoshizawa = params[1], params[2]  # (C_s Delta)^2, C_I Delta^2
+    smagorinsky, yoshizawa = params.smagorinsky, params.yoshizawa
     g = velocity_gradient[i]
     d = g.shape[0]
     strain2 = 0.0
@@ -76,6 +77,14 @@ class LaminarSPSParameters(MorrisLaminarParameters):
                                        description="Delta (m); default the particle spacing dx")
 
 
+class LaminarSPSRuntime(NamedTuple):
+    nu: float
+    smagorinsky: float
+    """(C_s Delta)^2"""
+    yoshizawa: float
+    """C_I Delta^2"""
+
+
 class LaminarSPS(MorrisLaminar):
     __doc__ = __doc__
     Parameters = LaminarSPSParameters
@@ -94,8 +103,7 @@ class LaminarSPS(MorrisLaminar):
             FieldSpec("sps_stress", ("dim", "dim"), "tau / rho, the sub-particle-scale stress per unit density (m^2/s^2)"),
         ]
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        """(nu, (C_s Delta)^2, C_I Delta^2)."""
+    def runtime_parameters(self, ctx: SceneContext) -> LaminarSPSRuntime:  # type: ignore[override]
         p = self.params
         width = p.filter_width if p.filter_width is not None else ctx.dx  # type: ignore[attr-defined]
-        return (float(p.nu), (p.smagorinsky * width) ** 2, p.yoshizawa * width**2)  # type: ignore[attr-defined]
+        return LaminarSPSRuntime(float(p.nu), (p.smagorinsky * width) ** 2, p.yoshizawa * width**2)  # type: ignore[attr-defined]

@@ -9,6 +9,8 @@ the kinetic energy the viscosity removes, so total energy is conserved.
 """
 from __future__ import annotations
 
+from typing import NamedTuple
+
 from numba import njit
 from pydantic import Field
 
@@ -28,8 +30,7 @@ def viscous_pressure(r, xij, vij, rho, c, h, i, j, alpha, beta):  # type: ignore
 
 @njit(inline="always")
 def acceleration(i, j, r, w, xij, vij, gradw, rho, c, h, m, params):  # type: ignore[no-untyped-def]
-    alpha, beta = params
-    return -m[j] * viscous_pressure(r, xij, vij, rho, c, h, i, j, alpha, beta), 0.0, 0.0
+    return -m[j] * viscous_pressure(r, xij, vij, rho, c, h, i, j, params.alpha, params.beta), 0.0, 0.0
 
 
 @njit(inline="always")
@@ -43,21 +44,25 @@ def linear_viscous_pressure(r, xij, vij, rho, c, h, i, j, alpha):  # type: ignor
 
 @njit(inline="always")
 def linear_acceleration(i, j, r, w, xij, vij, gradw, rho, c, h, m, params):  # type: ignore[no-untyped-def]
-    return -m[j] * linear_viscous_pressure(r, xij, vij, rho, c, h, i, j, params[0]), 0.0, 0.0
+    return -m[j] * linear_viscous_pressure(r, xij, vij, rho, c, h, i, j, params.alpha), 0.0, 0.0
 
 
 @njit(inline="always")
 def heating(i, j, r, w, xij, vij, gradw, rho, c, h, m, kind, params):  # type: ignore[no-untyped-def]
     if kind[i] != FLUID:
         return 0.0
-    alpha, beta = params
-    return 0.5 * m[j] * viscous_pressure(r, xij, vij, rho, c, h, i, j, alpha, beta) * dot(vij, gradw)
+    return 0.5 * m[j] * viscous_pressure(r, xij, vij, rho, c, h, i, j, params.alpha, params.beta) * dot(vij, gradw)
 
 
 class MonaghanArtificialParameters(Parameters):
     alpha: float = Field(0.1, ge=0.0, le=5.0, json_schema_extra={"unit": "1"}, description="linear (bulk) coefficient")
     beta: float = Field(0.0, ge=0.0, le=10.0, json_schema_extra={"unit": "1"},
                         description="quadratic (von Neumann-Richtmyer) coefficient")
+
+
+class MonaghanArtificialRuntime(NamedTuple):
+    alpha: float
+    beta: float
 
 
 class MonaghanArtificial(ViscosityPlugin):
@@ -71,5 +76,5 @@ class MonaghanArtificial(ViscosityPlugin):
             Term(stage="force", func=heating, reads=("rho", "c", "h", "m", "kind"), target="de", requires=("e",)),
         ]
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        return (self.params.alpha, self.params.beta)  # type: ignore[attr-defined]
+    def runtime_parameters(self, ctx: SceneContext) -> MonaghanArtificialRuntime:
+        return MonaghanArtificialRuntime(self.params.alpha, self.params.beta)  # type: ignore[attr-defined]

@@ -9,6 +9,8 @@ returns the kinetic energy it removes. nu enters the diffusive time-step conditi
 """
 from __future__ import annotations
 
+from typing import NamedTuple
+
 from numba import njit
 from pydantic import Field
 
@@ -24,19 +26,23 @@ def velocity_factor(r, xij, gradw, rho, h, m, i, j, nu):  # type: ignore[no-unty
 
 @njit(inline="always")
 def acceleration(i, j, r, w, xij, vij, gradw, rho, h, m, params):  # type: ignore[no-untyped-def]
-    return 0.0, 0.0, velocity_factor(r, xij, gradw, rho, h, m, i, j, params[0])
+    return 0.0, 0.0, velocity_factor(r, xij, gradw, rho, h, m, i, j, params.nu)
 
 
 @njit(inline="always")
 def heating(i, j, r, w, xij, vij, gradw, rho, h, m, kind, params):  # type: ignore[no-untyped-def]
     if kind[i] != FLUID:
         return 0.0
-    return -0.5 * velocity_factor(r, xij, gradw, rho, h, m, i, j, params[0]) * dot(vij, vij)
+    return -0.5 * velocity_factor(r, xij, gradw, rho, h, m, i, j, params.nu) * dot(vij, vij)
 
 
 class MorrisLaminarParameters(Parameters):
     nu: float = Field(1.0e-6, gt=0.0, json_schema_extra={"unit": "m^2/s"},
                       description="kinematic viscosity (m^2/s); default water at 20 C")
+
+
+class MorrisLaminarRuntime(NamedTuple):
+    nu: float
 
 
 class MorrisLaminar(ViscosityPlugin):
@@ -49,8 +55,8 @@ class MorrisLaminar(ViscosityPlugin):
             Term(stage="force", func=heating, reads=("rho", "h", "m", "kind"), target="de", requires=("e",)),
         ]
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        return (self.params.nu,)  # type: ignore[attr-defined]
+    def runtime_parameters(self, ctx: SceneContext) -> MorrisLaminarRuntime:
+        return MorrisLaminarRuntime(self.params.nu)  # type: ignore[attr-defined]
 
     def kinematic_viscosity(self, ctx: SceneContext) -> float:
         return float(self.params.nu)  # type: ignore[attr-defined]

@@ -15,6 +15,8 @@ keep alpha_min.
 """
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 from numba import njit
 from pydantic import Field, model_validator
@@ -39,11 +41,10 @@ def velocity_divergence(i, j, r, w, xij, vij, gradw, rho, m, params):  # type: i
 
 @njit(inline="always")
 def alpha_rate(i, av_alpha, av_divergence, c, h, kind, params):  # type: ignore[no-untyped-def]
-    alpha_min, alpha_max, decay = params[0], params[1], params[2]
     if kind[i] != FLUID:
         return (0.0,)
-    source = max(-av_divergence[i], 0.0) * (alpha_max - av_alpha[i])
-    return (-(av_alpha[i] - alpha_min) * decay * c[i] / h[i] + source,)
+    source = max(-av_divergence[i], 0.0) * (params.alpha_max - av_alpha[i])
+    return (-(av_alpha[i] - params.alpha_min) * params.decay * c[i] / h[i] + source,)
 
 
 @njit(inline="always")
@@ -54,14 +55,14 @@ def _pair_pressure(r, xij, vij, rho, c, h, i, j, av_alpha, beta_ratio):  # type:
 
 @njit(inline="always")
 def acceleration(i, j, r, w, xij, vij, gradw, rho, c, h, m, av_alpha, params):  # type: ignore[no-untyped-def]
-    return -m[j] * _pair_pressure(r, xij, vij, rho, c, h, i, j, av_alpha, params[3]), 0.0, 0.0
+    return -m[j] * _pair_pressure(r, xij, vij, rho, c, h, i, j, av_alpha, params.beta_ratio), 0.0, 0.0
 
 
 @njit(inline="always")
 def heating(i, j, r, w, xij, vij, gradw, rho, c, h, m, kind, av_alpha, params):  # type: ignore[no-untyped-def]
     if kind[i] != FLUID:
         return 0.0
-    return 0.5 * m[j] * _pair_pressure(r, xij, vij, rho, c, h, i, j, av_alpha, params[3]) * dot(vij, gradw)
+    return 0.5 * m[j] * _pair_pressure(r, xij, vij, rho, c, h, i, j, av_alpha, params.beta_ratio) * dot(vij, gradw)
 
 
 class MorrisMonaghanSwitchParameters(Parameters):
@@ -77,6 +78,13 @@ class MorrisMonaghanSwitchParameters(Parameters):
         if self.alpha_min > self.alpha_max:
             raise ValueError(f"alpha_min ({self.alpha_min}) must not exceed alpha_max ({self.alpha_max})")
         return self
+
+
+class MorrisMonaghanSwitchRuntime(NamedTuple):
+    alpha_min: float
+    alpha_max: float
+    decay: float
+    beta_ratio: float
 
 
 class MorrisMonaghanSwitch(ViscosityPlugin):
@@ -100,9 +108,9 @@ class MorrisMonaghanSwitch(ViscosityPlugin):
             FieldSpec("av_divergence", (), "div v = -sum_j V_j v_ij . grad_i W_ij"),
         ]
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
+    def runtime_parameters(self, ctx: SceneContext) -> MorrisMonaghanSwitchRuntime:
         p = self.params
-        return (p.alpha_min, p.alpha_max, p.decay, p.beta_ratio)  # type: ignore[attr-defined]
+        return MorrisMonaghanSwitchRuntime(p.alpha_min, p.alpha_max, p.decay, p.beta_ratio)  # type: ignore[attr-defined]
 
     def start(self, fields: dict[str, np.ndarray], ctx: SceneContext) -> None:
         fields["av_alpha"][:] = self.params.alpha_min  # type: ignore[attr-defined]

@@ -30,7 +30,7 @@ exactly. nu enters the diffusive time-step condition.
 """
 from __future__ import annotations
 
-from typing import Literal
+from typing import Literal, NamedTuple
 
 from numba import njit
 from pydantic import Field
@@ -74,7 +74,7 @@ def _strain_entry(grad, i, k, d, laplacian_weight):  # type: ignore[no-untyped-d
 
 @njit
 def stress(i, rho, velocity_gradient, params):  # type: ignore[no-untyped-def]
-    mu, s = rho[i] * params[0], params[1]
+    mu, s = rho[i] * params.nu, params.stress_weight
     d = velocity_gradient.shape[1]
     g = velocity_gradient
     tau = (mu * _strain_entry(g, i, 0, d, s), mu * _strain_entry(g, i, 1, d, s), mu * _strain_entry(g, i, 2, d, s),
@@ -115,14 +115,14 @@ def heating(i, j, r, w, xij, vij, gradw, rho, m, kind, viscous_stress, params): 
 
 @njit(inline="always")
 def laplacian_acceleration(i, j, r, w, xij, vij, gradw, rho, h, m, params):  # type: ignore[no-untyped-def]
-    return 0.0, 0.0, velocity_factor(r, xij, gradw, rho, h, m, i, j, params[0] * (1.0 - params[1]))
+    return 0.0, 0.0, velocity_factor(r, xij, gradw, rho, h, m, i, j, params.nu * (1.0 - params.stress_weight))
 
 
 @njit(inline="always")
 def laplacian_heating(i, j, r, w, xij, vij, gradw, rho, h, m, kind, params):  # type: ignore[no-untyped-def]
     if kind[i] != FLUID:
         return 0.0
-    return -0.5 * velocity_factor(r, xij, gradw, rho, h, m, i, j, params[0] * (1.0 - params[1])) * dot(vij, vij)
+    return -0.5 * velocity_factor(r, xij, gradw, rho, h, m, i, j, params.nu * (1.0 - params.stress_weight)) * dot(vij, vij)
 
 
 class NewtonianStressParameters(Parameters):
@@ -132,6 +132,12 @@ class NewtonianStressParameters(Parameters):
         "morris", json_schema_extra={"unit": "-"},
         description="discretisation of the mu lap v part: Morris' pair Laplacian or the particle stress"
     )
+
+
+class NewtonianStressRuntime(NamedTuple):
+    nu: float
+    stress_weight: float
+    """The weight of the Laplacian half in the stress: 1 for "stress", 0 for "morris"."""
 
 
 class NewtonianStress(ViscosityPlugin):
@@ -154,9 +160,8 @@ class NewtonianStress(ViscosityPlugin):
             FieldSpec("viscous_stress", ("dim", "dim"), "tau = mu eps (Pa)"),
         ]
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
-        """(nu, weight of the Laplacian half in the stress: 1 for "stress", 0 for "morris")."""
-        return (float(self.params.nu), 1.0 if self.params.laplacian == "stress" else 0.0)  # type: ignore[attr-defined]
+    def runtime_parameters(self, ctx: SceneContext) -> NewtonianStressRuntime:
+        return NewtonianStressRuntime(float(self.params.nu), 1.0 if self.params.laplacian == "stress" else 0.0)  # type: ignore[attr-defined]
 
     def kinematic_viscosity(self, ctx: SceneContext) -> float:
         return float(self.params.nu)  # type: ignore[attr-defined]

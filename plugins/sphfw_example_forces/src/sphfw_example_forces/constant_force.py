@@ -2,6 +2,8 @@
 drives a channel, a tilted frame's component of g)."""
 from __future__ import annotations
 
+from typing import NamedTuple
+
 from numba import njit
 from pydantic import Field
 
@@ -12,8 +14,14 @@ from .family import ExtraForcePlugin
 
 @njit
 def acceleration(i, params):  # type: ignore[no-untyped-def]
-    """a, padded to three entries; params = (a_x, a_y, a_z)."""
-    return (params[0], params[1], params[2])
+    """a, padded to three entries."""
+    return (params.ax, params.ay, params.az)
+
+
+class ConstantForceRuntime(NamedTuple):
+    ax: float
+    ay: float
+    az: float
 
 
 class ConstantForceParameters(Parameters):
@@ -28,9 +36,9 @@ class ConstantForce(ExtraForcePlugin):
     def terms(self) -> list[Term]:
         return [Term(stage="body", func=acceleration, target="dv")]
 
-    def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
+    def runtime_parameters(self, ctx: SceneContext) -> ConstantForceRuntime:
         a = list(self.params.acceleration)  # type: ignore[attr-defined]
         if len(a) != ctx.dimension:
             raise ConfigError(f"physics.extra_forces: constant_force.acceleration has {len(a)} entries, the scene "
                               f"{ctx.dimension} axes")
-        return tuple((a + [0.0, 0.0])[:3])
+        return ConstantForceRuntime(*(a + [0.0, 0.0])[:3])
