@@ -29,6 +29,7 @@ from .plugin import (
 )
 from .probes import Probes
 from .registry import Registry, get_registry
+from .requirements import prepare_plugins
 from .roles import role
 from .scene.build import BuiltScene, SceneSpec, build_scene
 from .scene.models import Scene
@@ -346,11 +347,10 @@ def resolve(data: dict[str, Any], source: str = "<config>", allow_import: bool =
             raise ConfigError(f"{source}: {path}: {name} works in "
                               f"{' and '.join(map(str, plugin.dimensions))} dimensions, not in the scene's "
                               f"{top.scene.dimension} (scene.dimension)")
-    for plugin in plugins.values():
-        try:
-            plugin.check_plugins(plugins)
-        except ConfigError as exc:
-            raise ConfigError(f"{source}: {exc}") from None
+    try:
+        prepare_plugins(plugins, list(top.scene.materials))
+    except ConfigError as exc:
+        raise ConfigError(f"{source}: {exc}") from None
     wall_motions, motion_sections = _wall_motions(registry, top.scene, source, allow_import)
     scene_data = top.scene.model_dump(mode="json")
     for wall, section in zip(scene_data["walls"], motion_sections, strict=True):

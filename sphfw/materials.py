@@ -96,14 +96,6 @@ class MaterialEOS(EOSPlugin):
         for k, plugin in enumerate(self.plugins):
             plugin.check_scene(self.member_context(k, ctx), fields)
 
-    def check_plugins(self, plugins: dict[str, Plugin]) -> None:
-        """Each member against the other plugins, with its own material's energy equation."""
-        energy = next(((key, plugin) for key, plugin in plugins.items() if isinstance(plugin, EnergyPlugin)), None)
-        energies = energy[1].members if energy else []
-        for k, (name, plugin) in enumerate(zip(self.names, self.plugins)):
-            own = {**plugins, energy[0]: energies[k]} if energy and len(energies) > 1 else plugins
-            _check_as_material(name, plugin, own)
-
 
 class MaterialEnergy(EnergyPlugin):
     """The energy equations of a scene whose materials differ in theirs (material 0 first).
@@ -139,19 +131,3 @@ class MaterialEnergy(EnergyPlugin):
 
     def runtime_parameters(self, ctx: SceneContext) -> tuple[tuple[float, ...], ...]:
         return tuple(plugin.runtime_parameters(ctx) for plugin in self.plugins)
-
-    def check_plugins(self, plugins: dict[str, Plugin]) -> None:
-        for name, plugin in zip(self.names, self.plugins):
-            _check_as_material(name, plugin, plugins)
-
-
-def _check_as_material(name: str, plugin: Plugin, plugins: dict[str, Plugin]) -> None:
-    """``plugin.check_plugins``, its error naming material ``name``'s keys (the scene's own
-    fluid, name "", keeps the physics keys)."""
-    try:
-        plugin.check_plugins(plugins)
-    except ConfigError as exc:
-        if not name:
-            raise
-        raise ConfigError(str(exc).replace("physics.eos", f"scene.materials.{name}.eos")
-                          .replace("physics.energy", f"scene.materials.{name}.energy")) from None

@@ -246,6 +246,69 @@ class Term:
         return getattr(self.func, "py_func", self.func)
 
 
+RequirementKind = Literal["evolved", "wall_state", "capability"]
+
+
+@dataclass(frozen=True)
+class Requirement:
+    """What a plugin needs of the others chosen with it (:meth:`Plugin.requirements`), checked by
+    the core from the declarations (``sphfw.requirements``), with an error naming the plugin that
+    needs and the chosen plugin of ``family``.
+
+    ``kind`` and ``name``:
+
+    * ``"evolved"``: a chosen term is the rate of the field ``name`` (``rate_of``): a density
+      diffusion adds to the rate of rho, an EOS p(rho, e) needs e evolved.
+    * ``"wall_state"``: a chosen wall term is ``triggered_by`` the field ``name``: an EOS's
+      inverse, giving walls whose pressure a wall treatment sets their density and sound speed.
+    * ``"capability"``: a chosen plugin lists ``name`` in its :meth:`Plugin.capabilities` (walls
+      that take part in the kernel sums, the form of a pressure gradient).
+    """
+
+    kind: RequirementKind
+    name: str
+    family: str
+    """The family expected to give it: the error names its chosen plugin."""
+    why: str
+    """What the plugin does that needs it, as the error's clause after the plugin's name."""
+    suggestion: str = ""
+    """A plugin of ``family`` that gives it, for the error's ``(set physics.<family>: ...)``."""
+
+
+WALLS_IN_SUMS = "walls_in_sums"
+"""The capability of a boundary treatment whose wall particles take part in the kernel sums."""
+
+
+@dataclass(frozen=True)
+class SchemeView:
+    """What the chosen plugins declare, without the plugins: their terms (each material's member
+    of a slot filled per material: material 0's, the walls') and capabilities. A plugin whose terms
+    depend on the rest of the scheme adapts to it (:meth:`Plugin.adapt`)."""
+
+    terms: tuple[Term, ...]
+    capabilities: frozenset[str]
+
+    def evolves(self, field: str) -> bool:
+        """Whether a term is the rate of ``field`` (which makes it integrated in time)."""
+        return any(term.rate_of == field for term in self.terms)
+
+    def gives_wall_state(self, field: str) -> bool:
+        """Whether a wall term runs where another sets ``field`` on the walls (an EOS's inverse)."""
+        return any(field in term.triggered_by for term in self.terms)
+
+    def computes(self, field: str, reads: tuple[str, ...]) -> bool:
+        """Whether a particle term computes ``field`` from exactly the fields ``reads`` (p from rho)."""
+        return any(term.stage == "particle" and field in term.writes and term.reads == reads
+                   and not term.triggered_by for term in self.terms)
+
+    def satisfies(self, requirement: Requirement) -> bool:
+        if requirement.kind == "evolved":
+            return self.evolves(requirement.name)
+        if requirement.kind == "wall_state":
+            return self.gives_wall_state(requirement.name)
+        return requirement.name in self.capabilities
+
+
 @dataclass
 class SceneContext:
     """What plugins may ask of the scene when they turn parameters into run-time numbers."""
@@ -338,9 +401,20 @@ class Plugin:
         viscosity, thermal diffusivity), for the diffusive time-step condition; 0 if none."""
         return 0.0
 
-    def check_plugins(self, plugins: dict[str, Plugin]) -> None:
-        """Raise ConfigError (naming the key path, without the file name) if this plugin cannot
-        work with the other chosen plugins, e.g. density diffusion without a density rate."""
+    def requirements(self) -> list[Requirement]:
+        """What this plugin needs of the other chosen plugins (a density rate, an EOS's inverse,
+        walls in the kernel sums), checked by the core; none by default."""
+        return []
+
+    def capabilities(self) -> tuple[str, ...]:
+        """What this plugin gives besides its terms, for other plugins' ``capability``
+        requirements (e.g. ``WALLS_IN_SUMS``); none by default."""
+        return ()
+
+    def adapt(self, scheme: SchemeView) -> None:
+        """Choose this plugin's terms from the rest of the scheme's declarations, before the
+        requirements are checked (a wall floor on rho where the EOS gives p from rho, on p where
+        the EOS evolves p); nothing by default."""
 
 
 class KernelPlugin(Plugin):
@@ -571,6 +645,10 @@ class BoundaryPlugin(Plugin):
 
     family = "boundary"
     walls_in_sums: ClassVar[bool] = True
+
+    def capabilities(self) -> tuple[str, ...]:
+        """``WALLS_IN_SUMS`` where the wall particles take part in the kernel sums."""
+        return (WALLS_IN_SUMS,) if self.walls_in_sums else ()
 
     def wall_layout(self) -> WallLayout:
         """Rows on the fluid lattice outside the box, as many as the config asks; by default."""

@@ -85,7 +85,7 @@ def test_an_eos_without_inverse_is_refused_with_the_key_path() -> None:
 
     data = _tank("ideal_gas")
     data["physics"]["energy"] = "thermal"
-    with pytest.raises(ConfigError, match="physics.boundary: adami_generalised_wall .* IdealGas"):
+    with pytest.raises(ConfigError, match="physics.boundary: adami_generalised_wall .* physics.eos: ideal_gas does not give it"):
         resolve(data)
 
 

@@ -26,6 +26,7 @@ from ..particles import BOUNDARY, FLUID, OUTSIDE, State
 from ..plugin import (
     WALL_ACCELERATION_FIELD,
     WALL_VELOCITY_FIELD,
+    WALLS_IN_SUMS,
     AbsorptionPlugin,
     BoundaryPlugin,
     DensityDiffusionPlugin,
@@ -46,8 +47,10 @@ from ..plugin import (
     Plugin,
     PositionCorrectionPlugin,
     PressureGradientPlugin,
+    Requirement,
     RigidPose,
     SceneContext,
+    SchemeView,
     SmoothingLengthPlugin,
     TensileCorrectionPlugin,
     Term,
@@ -69,12 +72,12 @@ from ..vector import (
 )
 
 __all__ = [
-    "BOUNDARY", "FLUID", "OUTSIDE", "WALL_ACCELERATION_FIELD", "WALL_VELOCITY_FIELD",
+    "BOUNDARY", "FLUID", "OUTSIDE", "WALLS_IN_SUMS", "WALL_ACCELERATION_FIELD", "WALL_VELOCITY_FIELD",
     "AbsorptionPlugin", "BoundaryPlugin", "ConfigError", "DensityDiffusionPlugin", "DensityPlugin",
     "DensityReinitialisationPlugin", "EOSPlugin", "EnergyPlugin", "Family", "FieldSpec", "HeatConductionPlugin",
     "InitialConditionPlugin", "InstabilityError", "IntegratorPlugin", "KernelCorrectionPlugin",
     "KernelPlugin", "MaterialEOS", "MaterialEnergy", "MetricPlugin", "NeighbourSearchPlugin", "NoParameters", "Parameters", "Plugin",
-    "PositionCorrectionPlugin", "PressureGradientPlugin", "RigidPose", "SceneContext",
+    "PositionCorrectionPlugin", "PressureGradientPlugin", "Requirement", "RigidPose", "SceneContext", "SchemeView",
     "SmoothingLengthPlugin", "State", "TensileCorrectionPlugin", "Term", "TimestepPlugin",
     "ViscosityPlugin", "WallLayout", "WallMotionPlugin",
     "combined", "dot", "outer", "padded_row", "pair_matrix_product", "plugin_class", "registered_name", "row",

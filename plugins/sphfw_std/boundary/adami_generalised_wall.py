@@ -35,10 +35,8 @@ from sphfw.sdk import (
     WALL_ACCELERATION_FIELD,
     WALL_VELOCITY_FIELD,
     BoundaryPlugin,
-    ConfigError,
-    EOSPlugin,
     FieldSpec,
-    Plugin,
+    Requirement,
     SceneContext,
     Term,
     combined,
@@ -168,9 +166,5 @@ class AdamiGeneralisedWall(BoundaryPlugin):
     def runtime_parameters(self, ctx: SceneContext) -> AdamiGeneralisedWallRuntime:
         return AdamiGeneralisedWallRuntime(*ctx.gravity_xyz, float(self.params.no_suction))  # type: ignore[attr-defined]
 
-    def check_plugins(self, plugins: dict[str, Plugin]) -> None:
-        eos = plugins["eos"]
-        assert isinstance(eos, EOSPlugin)
-        if eos.wall_state_term() is None:
-            raise ConfigError(f"physics.boundary: adami_generalised_wall sets the wall density from the extrapolated "
-                              f"pressure, which the EOS {type(eos).__name__} cannot do (it needs p(rho) alone)")
+    def requirements(self) -> list[Requirement]:
+        return [Requirement("wall_state", "p", family="eos", why="sets the wall pressure from the fluid's (and the wall density from it)")]

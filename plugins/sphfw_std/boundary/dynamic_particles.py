@@ -30,10 +30,9 @@ from pydantic import Field
 
 from sphfw.sdk import (
     BoundaryPlugin,
-    EOSPlugin,
     Parameters,
-    Plugin,
     SceneContext,
+    SchemeView,
     Term,
 )
 
@@ -48,11 +47,6 @@ class DynamicParticlesParameters(Parameters):
     no_suction: bool = Field(True, json_schema_extra={"unit": "-"},
                              description="floor the wall density at rho0 (the pressure at 0): a wall never "
                                          "pulls fluid in")
-
-
-def pressure_from_density(eos: EOSPlugin) -> bool:
-    """Whether the EOS computes p from rho (a barotropic particle term) rather than evolving p."""
-    return any(t.stage == "particle" and "p" in t.writes and t.reads == ("rho",) for t in eos.terms())
 
 
 class DynamicParticlesRuntime(NamedTuple):
@@ -77,10 +71,8 @@ class DynamicParticles(BoundaryPlugin):
     def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
         return DynamicParticlesRuntime(ctx.rho0 if self.floored == "rho" else 0.0)
 
-    def check_plugins(self, plugins: dict[str, Plugin]) -> None:
-        eos = plugins["eos"]
-        assert isinstance(eos, EOSPlugin)
-        if pressure_from_density(eos):
+    def adapt(self, scheme: SchemeView) -> None:
+        if scheme.computes("p", ("rho",)):
             self.floored = "rho"
         else:
-            self.floored = "p" if eos.wall_state_term() is not None else ""
+            self.floored = "p" if scheme.gives_wall_state("p") else ""

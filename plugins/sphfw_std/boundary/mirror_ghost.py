@@ -43,10 +43,8 @@ from pydantic import Field
 from sphfw.sdk import (
     WALL_VELOCITY_FIELD,
     BoundaryPlugin,
-    ConfigError,
-    EOSPlugin,
     FieldSpec,
-    Plugin,
+    Requirement,
     SceneContext,
     Term,
     row,
@@ -171,9 +169,5 @@ class MirrorGhost(BoundaryPlugin):
         hydrostatic = float(self.params.pressure == "hydrostatic")  # type: ignore[attr-defined]
         return MirrorGhostRuntime(no_slip, hydrostatic, *ctx.gravity_xyz, float(self.params.no_suction))  # type: ignore[attr-defined]
 
-    def check_plugins(self, plugins: dict[str, Plugin]) -> None:
-        eos = plugins["eos"]
-        assert isinstance(eos, EOSPlugin)
-        if eos.wall_state_term() is None:
-            raise ConfigError(f"physics.boundary: mirror_ghost sets the ghosts' density from their mirrored pressure, "
-                              f"which the EOS {type(eos).__name__} cannot do (it needs p(rho) alone)")
+    def requirements(self) -> list[Requirement]:
+        return [Requirement("wall_state", "p", family="eos", why="sets the ghosts' pressure from the mirrored fluid (and their density from it)")]

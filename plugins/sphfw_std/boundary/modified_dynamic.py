@@ -43,18 +43,17 @@ from typing import NamedTuple
 from numba import njit
 
 from sphfw.sdk import (
-    ConfigError,
-    EOSPlugin,
     FieldSpec,
-    Plugin,
+    Requirement,
     SceneContext,
+    SchemeView,
     Term,
     outer,
     scaled,
     solve_small,
 )
 
-from .dynamic_particles import DynamicParticles, pressure_from_density
+from .dynamic_particles import DynamicParticles
 
 SINGULAR = 1e-3
 """|det| / (product of the row norms) below which the ghost node's moment matrix counts as singular."""
@@ -150,14 +149,11 @@ class ModifiedDynamic(DynamicParticles):
             return ModifiedDynamicRuntime(ctx.rho0, ctx.rho0, 0.0)
         return ModifiedDynamicRuntime(ctx.rho0, 0.0, -1.0e300)
 
-    def check_plugins(self, plugins: dict[str, Plugin]) -> None:
-        eos = plugins["eos"]
-        assert isinstance(eos, EOSPlugin)
-        if pressure_from_density(eos):
-            self.extrapolated = "rho"
-        elif eos.wall_state_term() is not None:
-            self.extrapolated = "p"
-        else:
-            raise ConfigError(f"physics.boundary: modified_dynamic extrapolates the wall density (pressure from "
-                              f"the EOS) or, where the EOS evolves p, the pressure (density from the EOS inverse); "
-                              f"{type(eos).__name__} allows neither")
+    def adapt(self, scheme: SchemeView) -> None:
+        self.extrapolated = "rho" if scheme.computes("p", ("rho",)) else "p"
+
+    def requirements(self) -> list[Requirement]:
+        if self.extrapolated == "rho":
+            return []
+        return [Requirement("wall_state", "p", family="eos",
+                            why="extrapolates the wall pressure where the EOS does not give p from rho alone")]

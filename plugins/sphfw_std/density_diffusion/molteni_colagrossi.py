@@ -34,13 +34,13 @@ from sphfw.sdk import (
     FLUID,
     DensityDiffusionPlugin,
     Parameters,
-    Plugin,
+    Requirement,
     SceneContext,
     Term,
     dot,
 )
 
-from .._density_rate import check_density_rate
+from .._density_rate import evolved_density
 
 
 @njit(inline="always")
@@ -74,5 +74,5 @@ class MolteniColagrossi(DensityDiffusionPlugin):
     def runtime_parameters(self, ctx: SceneContext) -> tuple[float, ...]:
         return DensityDiffusionRuntime(self.params.delta, ctx.sound_speed)  # type: ignore[attr-defined]
 
-    def check_plugins(self, plugins: dict[str, Plugin]) -> None:
-        check_density_rate(plugins, self.family, self.name, "adds to the density rate")
+    def requirements(self) -> list[Requirement]:
+        return [evolved_density("adds to the density rate")]

@@ -22,14 +22,14 @@ from sphfw.sdk import (
     FLUID,
     DensityReinitialisationPlugin,
     FieldSpec,
-    Plugin,
+    Requirement,
     Term,
     outer,
     scaled,
     solve_small,
 )
 
-from .._density_rate import check_density_rate
+from .._density_rate import evolved_density
 from .shepard import ReinitialisationParameters
 
 SINGULAR = 1e-3
@@ -90,5 +90,5 @@ class MovingLeastSquares(DensityReinitialisationPlugin):
             FieldSpec("mls_density", description="sum_j m_j W^MLS_ij"),
         ]
 
-    def check_plugins(self, plugins: dict[str, Plugin]) -> None:
-        check_density_rate(plugins, self.family, "mls", "re-initialises an evolved density")
+    def requirements(self) -> list[Requirement]:
+        return [evolved_density("re-initialises an evolved density")]

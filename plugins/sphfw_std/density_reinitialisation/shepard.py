@@ -20,11 +20,11 @@ from sphfw.sdk import (
     DensityReinitialisationPlugin,
     FieldSpec,
     Parameters,
-    Plugin,
+    Requirement,
     Term,
 )
 
-from .._density_rate import check_density_rate
+from .._density_rate import evolved_density
 
 
 class ReinitialisationParameters(Parameters):
@@ -67,5 +67,5 @@ class Shepard(DensityReinitialisationPlugin):
             FieldSpec("shepard_sum", description="sum_j (m_j / rho_j) W_ij over fluid neighbours"),
         ]
 
-    def check_plugins(self, plugins: dict[str, Plugin]) -> None:
-        check_density_rate(plugins, self.family, "shepard", "re-initialises an evolved density")
+    def requirements(self) -> list[Requirement]:
+        return [evolved_density("re-initialises an evolved density")]

@@ -23,10 +23,9 @@ from typing import Literal
 from numba import njit
 from pydantic import Field
 
-from sphfw.sdk import FLUID, ConfigError, EnergyPlugin, Parameters, Plugin, Term, dot
+from sphfw.sdk import FLUID, EnergyPlugin, Parameters, Requirement, Term, dot
 
-from ..pressure_gradient.pressure_sum import PressureSum
-from ..pressure_gradient.symmetric import Symmetric
+from .._pressure_work import conjugate_work
 
 
 @njit(inline="always")
@@ -43,9 +42,6 @@ def pressure_sum_work(i, j, r, w, xij, vij, gradw, rho, p, m, kind, params):  # 
     return m[j] * p[i] / (rho[i] * rho[j]) * dot(vij, gradw)
 
 
-GRADIENTS = {"symmetric": Symmetric, "pressure_sum": PressureSum}
-
-
 class ThermalParameters(Parameters):
     form: Literal["symmetric", "pressure_sum"] = Field(
         "symmetric", json_schema_extra={"unit": "-"},
@@ -60,11 +56,8 @@ class Thermal(EnergyPlugin):
         work = pressure_work if self.params.form == "symmetric" else pressure_sum_work  # type: ignore[attr-defined]
         return [Term(stage="force", func=work, reads=("rho", "p", "m", "kind"), target="de", rate_of="e")]
 
-    def check_plugins(self, plugins: dict[str, Plugin]) -> None:
+    def requirements(self) -> list[Requirement]:
         form = self.params.form  # type: ignore[attr-defined]
-        gradient = plugins.get("pressure_gradient")
-        if gradient is not None and type(gradient) is not GRADIENTS[form]:
-            match = next((name for name, cls in GRADIENTS.items() if type(gradient) is cls), None)
-            hint = f" (set physics.energy: {{name: thermal, form: {match}}})" if match else ""
-            raise ConfigError(f"physics.energy: thermal's pressure work of form {form} is the conjugate of "
-                              f"pressure_gradient: {form}; another gradient would not conserve energy{hint}")
+        return [Requirement("capability", conjugate_work(form), family="pressure_gradient", suggestion=form,
+                            why=f"takes the pressure work of form {form}, which conserves energy with the pressure "
+                                "gradient of that form only")]

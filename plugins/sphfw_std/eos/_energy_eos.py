@@ -14,7 +14,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from sphfw.sdk import ConfigError, EOSPlugin, Plugin, SceneContext, Term
+from sphfw.sdk import ConfigError, EOSPlugin, Requirement, SceneContext, Term
 
 
 class EnergyEOS(EOSPlugin):
@@ -31,11 +31,9 @@ class EnergyEOS(EOSPlugin):
     def terms(self) -> list[Term]:
         return [Term(stage="particle", func=self.state, reads=("rho", "e"), writes=("p", "c"))]
 
-    def check_plugins(self, plugins: dict[str, Plugin]) -> None:
-        energy = plugins.get("energy")
-        if energy is None or not any(t.rate_of == "e" for t in energy.terms()):
-            raise ConfigError("physics.eos: an equation of state p(rho, e) needs an energy equation "
-                              "(set physics.energy: thermal)")
+    def requirements(self) -> list[Requirement]:
+        return [Requirement("evolved", "e", family="energy", why="is an equation of state p(rho, e)",
+                            suggestion="thermal")]
 
     @property
     def needs_initial_pressure(self) -> bool:

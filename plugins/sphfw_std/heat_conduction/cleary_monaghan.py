@@ -17,10 +17,9 @@ from pydantic import Field
 
 from sphfw.sdk import (
     FLUID,
-    ConfigError,
     HeatConductionPlugin,
     Parameters,
-    Plugin,
+    Requirement,
     SceneContext,
     Term,
     dot,
@@ -63,8 +62,6 @@ class ClearyMonaghan(HeatConductionPlugin):
     def diffusivity(self, ctx: SceneContext) -> float:
         return float(self.params.conductivity / (ctx.rho0 * self.params.specific_heat))  # type: ignore[attr-defined]
 
-    def check_plugins(self, plugins: dict[str, Plugin]) -> None:
-        energy = plugins.get("energy")
-        if energy is None or not any(t.rate_of == "e" for t in energy.terms()):
-            raise ConfigError("physics.heat_conduction: cleary_monaghan needs an energy equation "
-                              "(set physics.energy: thermal)")
+    def requirements(self) -> list[Requirement]:
+        return [Requirement("evolved", "e", family="energy", why="conducts heat through the internal energy",
+                            suggestion="thermal")]

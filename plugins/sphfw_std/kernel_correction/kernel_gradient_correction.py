@@ -37,12 +37,11 @@ from numba import njit
 from pydantic import Field
 
 from sphfw.sdk import (
-    BoundaryPlugin,
-    ConfigError,
+    WALLS_IN_SUMS,
     FieldSpec,
     KernelCorrectionPlugin,
     Parameters,
-    Plugin,
+    Requirement,
     SceneContext,
     Term,
     outer,
@@ -121,13 +120,10 @@ class KernelGradientCorrection(KernelCorrectionPlugin):
             FieldSpec("kernel_correction", ("dim", "dim"), "the correction matrix applied to grad_i W_ij"),
         ]
 
-    def check_plugins(self, plugins: dict[str, Plugin]) -> None:
-        boundary = plugins["boundary"]
-        assert isinstance(boundary, BoundaryPlugin)
-        if not boundary.walls_in_sums:
-            raise ConfigError(f"physics.kernel_correction: {type(self).__name__} needs walls that take part in the "
-                              f"kernel sums; the boundary {type(boundary).__name__} acts through forces only, and "
-                              "next to such walls the correction pushes fluid into them")
+    def requirements(self) -> list[Requirement]:
+        return [Requirement("capability", WALLS_IN_SUMS, family="boundary",
+                            why="corrects the kernel gradient from kernel sums, which next to walls acting through "
+                                "forces only push fluid into them")]
 
     def runtime_parameters(self, ctx: SceneContext) -> KernelGradientCorrectionRuntime:
         return KernelGradientCorrectionRuntime(0.5 if self.params.form == "symmetric" else 0.0)  # type: ignore[attr-defined]

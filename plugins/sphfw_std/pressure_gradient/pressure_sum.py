@@ -18,6 +18,8 @@ from numba import njit
 
 from sphfw.sdk import PressureGradientPlugin, Term
 
+from .._pressure_work import conjugate_work
+
 
 @njit(inline="always")
 def acceleration(i, j, r, w, xij, vij, gradw, rho, p, m, params):  # type: ignore[no-untyped-def]
@@ -26,6 +28,9 @@ def acceleration(i, j, r, w, xij, vij, gradw, rho, p, m, params):  # type: ignor
 
 class PressureSum(PressureGradientPlugin):
     __doc__ = __doc__
+
+    def capabilities(self) -> tuple[str, ...]:
+        return (conjugate_work("pressure_sum"),)
 
     def terms(self) -> list[Term]:
         return [Term(stage="force", func=acceleration, reads=("rho", "p", "m"), target="dv", directions=("gradw",))]

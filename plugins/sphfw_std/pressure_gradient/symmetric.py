@@ -12,6 +12,8 @@ from numba import njit
 
 from sphfw.sdk import FieldSpec, PressureGradientPlugin, Term
 
+from .._pressure_work import conjugate_work
+
 FIELD = "p_over_rho2"
 
 
@@ -29,6 +31,9 @@ def acceleration(i, j, r, w, xij, vij, gradw, p_over_rho2, m, params):  # type: 
 
 class Symmetric(PressureGradientPlugin):
     __doc__ = __doc__
+
+    def capabilities(self) -> tuple[str, ...]:
+        return (conjugate_work("symmetric"),)
 
     def terms(self) -> list[Term]:
         return [
