@@ -7,18 +7,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from sphfw.particles import BOUNDARY, FLUID
 from sphfw.plugin import (
-    CORE_FIELDS,
     DIRECTIONS,
-    VECTOR_FIELDS,
     VECTOR_RATES,
-    FieldSpec,
     SceneContext,
     Term,
 )
 from sphfw.registry import get_registry
-from sphfw.sdk.testing import term_parameters
+from sphfw.sdk.testing import pair_fields, term_parameters
 
 REG = get_registry()
 FAMILIES = REG.scheme_families
@@ -43,25 +39,6 @@ def coefficient_terms() -> list[tuple[str, str, Term, object]]:
 TERMS = coefficient_terms()
 
 
-def pair_arrays(term: Term, plugin: object, rng: np.random.Generator) -> list[np.ndarray]:
-    """Two particles' fields in plausible ranges (any real state must give the zeros too)."""
-    aux = {spec.name: spec for spec in plugin.auxiliary_fields()}  # type: ignore[attr-defined]
-    arrays = []
-    for name in term.reads:
-        if name in VECTOR_FIELDS:
-            arrays.append(rng.normal(size=(2, DIM)))
-        elif name == "kind":
-            arrays.append(np.array([FLUID, BOUNDARY if term.pairs == "fluid_wall" else FLUID]))
-        elif name in aux:
-            spec: FieldSpec = aux[name]
-            arrays.append(rng.uniform(0.5, 1.5, size=(2, *spec.components(DIM))))
-        else:
-            assert name in CORE_FIELDS or name == "e" or name not in aux
-            scale = {"rho": 1000.0, "p": 1e4, "c": 40.0, "m": 0.4, "h": 0.026}.get(name, 1.0)
-            arrays.append(scale * rng.uniform(0.8, 1.2, size=2))
-    return arrays
-
-
 @pytest.mark.parametrize("family, name, term, plugin", TERMS,
                          ids=[f"{f}-{n}-{t.python_function.__name__}" for f, n, t, _ in TERMS])
 def test_coefficients_outside_the_declared_directions_are_zero(family: str, name: str, term: Term,
@@ -75,7 +52,7 @@ def test_coefficients_outside_the_declared_directions_are_zero(family: str, name
         vij = rng.normal(size=DIM)
         gradw = -xij * rng.uniform(1e3, 1e4)
         coefficients = term.python_function(0, 1, r, rng.uniform(0.1, 10.0), tuple(xij), tuple(vij), tuple(gradw),
-                                            *pair_arrays(term, plugin, rng), params)
+                                            *pair_fields(plugin, term, rng, DIM), params)
         for slot, direction in enumerate(DIRECTIONS):
             if direction not in term.directions:
                 assert coefficients[slot] == 0.0, f"{family} {name}: non-zero coefficient of {direction}"

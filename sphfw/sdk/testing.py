@@ -27,14 +27,17 @@ from pydantic import ValidationError
 from scipy import integrate
 from scipy.spatial import cKDTree
 
-from ..particles import FLUID, State
+from ..particles import BOUNDARY, FLUID, State
 from ..plugin import (
+    VECTOR_FIELDS,
+    VECTOR_RATES,
     EOSPlugin,
     IntegratorPlugin,
     KernelPlugin,
     Parameters,
     Plugin,
     SceneContext,
+    Term,
 )
 from ..runtime_parameters import clocked, float_tuple, with_clock
 
@@ -355,3 +358,100 @@ def check_eos_round_trip(eos: EOSPlugin, ctx: SceneContext, pressures: np.ndarra
     bad = np.abs(p - expected) > np.maximum(rel * np.abs(expected), abs_)
     assert not bad.any(), f"{type(eos).__name__}: p {p[bad].tolist()} for the gauge pressures {pressures[bad].tolist()}"
     assert np.all(c[pressures > 0.0] > 0.0), f"{type(eos).__name__}: a sound speed not positive: {c.tolist()}"
+
+
+PAIR_SCALES = {"rho": 1000.0, "p": 1.0e4, "c": 40.0, "m": 0.4, "h": 0.026, "e": 1.0e5}
+"""Typical magnitudes of the core scalar fields in the two-particle states of the pair checks."""
+
+
+def pair_fields(plugin: Plugin, term: Term, rng: np.random.Generator, dim: int,
+                at_rest: bool = False) -> list[np.ndarray]:
+    """The arrays named in ``term.reads`` for two particles, 0 (i) and 1 (j), in plausible ranges:
+    random, or ``at_rest``: one uniform state at rest (i and j equal, zero velocities and zero
+    auxiliary fields, which are the gradients and stresses of a uniform state). Particle 1 is a
+    wall particle for a ``fluid_wall`` term, fluid otherwise."""
+    aux = {spec.name: spec for spec in plugin.auxiliary_fields()}
+    arrays = []
+    for name in term.reads:
+        if name in VECTOR_FIELDS:
+            arrays.append(np.zeros((2, dim)) if at_rest and name == "v" else rng.normal(size=(2, dim)))
+        elif name == "kind":
+            arrays.append(np.array([FLUID, BOUNDARY if term.pairs == "fluid_wall" else FLUID]))
+        elif name in aux:
+            shape = (2, *aux[name].components(dim))
+            arrays.append(np.zeros(shape) if at_rest else rng.uniform(0.5, 1.5, size=shape))
+        else:
+            scale = PAIR_SCALES.get(name, 1.0)
+            arrays.append(np.full(2, scale) if at_rest else scale * rng.uniform(0.8, 1.2, size=2))
+    return arrays
+
+
+def _pair_vectors(rng: np.random.Generator, dim: int, h: float, at_rest: bool) -> tuple[np.ndarray, ...]:
+    """x_ij, v_ij and a kernel gradient of a pair (grad_i W_ij = -x_ij F(r) with F > 0)."""
+    xij = rng.normal(size=dim) * h
+    vij = np.zeros(dim) if at_rest else rng.normal(size=dim)
+    return xij, vij, -xij * rng.uniform(1.0e3, 1.0e4)
+
+
+def _pair_rate(term: Term, i: int, j: int, xij: np.ndarray, vij: np.ndarray, gradw: np.ndarray, w: float,
+               arrays: list[np.ndarray], params: tuple[float, ...]) -> np.ndarray | float:
+    """The term's contribution to particle i's rate from j: the vector for ``dv`` and ``dx`` (either
+    form), the number for a scalar rate."""
+    value = term.python_function(i, j, float(np.linalg.norm(xij)), w, tuple(xij), tuple(vij), tuple(gradw),
+                                 *arrays, params)
+    if term.target not in VECTOR_RATES:
+        return float(value)
+    dim = len(xij)
+    if term.dv_form == "vector":
+        return np.asarray(value[:dim], dtype=float)
+    a, b, c = value
+    return a * gradw + b * xij + c * vij
+
+
+def _force_terms(plugin: Plugin, target: str | None = None) -> list[Term]:
+    return [t for t in plugin.terms() if t.stage == "force" and t.pairs == "interior"
+            and (target is None or t.target == target)]
+
+
+def check_pair_momentum(plugin: Plugin, ctx: SceneContext, rel: float = 1.0e-12, trials: int = 20,
+                        seed: int = 0) -> None:
+    """Every ``dv`` pair term of the plugin conserves linear momentum pair by pair: the force of j on
+    i and of i on j cancel, m_i a_ij + m_j a_ji = 0 (Newton's third law: the symmetric momentum
+    equation, review eq 17, conserves momentum exactly because its pair terms do), for random
+    two-particle states."""
+    terms = _force_terms(plugin, "dv")
+    assert terms, f"{type(plugin).__name__} has no dv pair term"
+    rng = np.random.default_rng(seed)
+    params = term_parameters(plugin, ctx, dt=1.0e-4)
+    for term in terms:
+        forced = 0
+        for _ in range(trials):
+            arrays = pair_fields(plugin, term, rng, ctx.dimension)
+            m = arrays[term.reads.index("m")] if "m" in term.reads else np.ones(2)
+            xij, vij, gradw = _pair_vectors(rng, ctx.dimension, ctx.h, at_rest=False)
+            w = float(rng.uniform(0.1, 10.0))
+            on_i = m[0] * _pair_rate(term, 0, 1, xij, vij, gradw, w, arrays, params)
+            on_j = m[1] * _pair_rate(term, 1, 0, -xij, -vij, -gradw, w, arrays, params)
+            scale = float(np.abs(on_i).max())  # zero for some states: an artificial viscosity's receding pairs
+            forced += scale > 0.0
+            assert np.abs(on_i + on_j).max() <= rel * scale, \
+                f"{type(plugin).__name__}.{term.python_function.__name__}: m_i a_ij + m_j a_ji = {on_i + on_j} " \
+                f"for a pair force of {on_i}"
+        assert forced, f"{type(plugin).__name__}.{term.python_function.__name__}: no force in {trials} random states"
+
+
+def check_zero_at_rest(plugin: Plugin, ctx: SceneContext, trials: int = 5, seed: int = 0) -> None:
+    """Every pair term of the plugin adds nothing in a uniform state at rest (equal fields of i and
+    j, no velocities, zero auxiliary fields): a viscosity, a diffusion, a conduction or a
+    continuity rate that moves a fluid at rest would drive it."""
+    terms = _force_terms(plugin)
+    assert terms, f"{type(plugin).__name__} has no pair term"
+    rng = np.random.default_rng(seed)
+    params = term_parameters(plugin, ctx, dt=1.0e-4)
+    for term in terms:
+        for _ in range(trials):
+            arrays = pair_fields(plugin, term, rng, ctx.dimension, at_rest=True)
+            xij, vij, gradw = _pair_vectors(rng, ctx.dimension, ctx.h, at_rest=True)
+            rate = _pair_rate(term, 0, 1, xij, vij, gradw, float(rng.uniform(0.1, 10.0)), arrays, params)
+            assert np.all(np.asarray(rate) == 0.0), \
+                f"{type(plugin).__name__}.{term.python_function.__name__}: {rate} at rest"
