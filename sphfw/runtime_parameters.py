@@ -29,7 +29,7 @@ def float_tuple(values: tuple[Any, ...], owner: str) -> tuple[float, ...]:
                         f"params.<name>), not {values!r}")
     try:
         return type(values)(*(float(v) for v in values))  # type: ignore[no-any-return]
-    except TypeError:
+    except (TypeError, ValueError):
         raise TypeError(f"{owner}: every field of its run-time parameters must be a number: {values!r}") from None
 
 
