@@ -8,7 +8,7 @@ import pytest
 
 from sphfw.plugin import Plugin, SceneContext
 from sphfw.registry import get_registry
-from sphfw.sdk.testing import check_pair_momentum, check_zero_at_rest
+from sphfw.sdk.testing import check_directions, check_pair_momentum, check_zero_at_rest
 
 REG = get_registry()
 CTX = SceneContext(dimension=2, dx=0.02, h=0.026, rho0=1000.0, gravity=(0.0, -9.81), fluid_height=1.0,
@@ -59,6 +59,10 @@ def _one_sided(i, j, r, w, xij, vij, gradw, m, h, params):  # type: ignore[no-un
     return -m[j] * h[i], 0.0, 0.0  # h_i, not the pair's mean: i and j push each other unequally
 
 
+def _undeclared(i, j, r, w, xij, vij, gradw, params):  # type: ignore[no-untyped-def]
+    return 1.0, 0.5, 0.0  # an xij coefficient its directions leave out
+
+
 def _stirring(i, j, r, w, xij, vij, gradw, rho, params):  # type: ignore[no-untyped-def]
     return 1.0e-3 * rho[j]  # a density rate that is not zero in a fluid at rest
 
@@ -70,11 +74,17 @@ def test_the_checks_catch_a_wrong_term() -> None:
         def terms(self) -> list[Term]:
             return [Term(stage="force", func=_one_sided, reads=("m", "h"), target="dv", directions=("gradw",))]
 
+    class Undeclared(Plugin):
+        def terms(self) -> list[Term]:
+            return [Term(stage="force", func=_undeclared, target="dv", directions=("gradw",))]
+
     class Stirring(Plugin):
         def terms(self) -> list[Term]:
             return [Term(stage="force", func=_stirring, reads=("rho",), target="drho")]
 
     with pytest.raises(AssertionError, match="m_i a_ij"):
         check_pair_momentum(OneSided(Plugin.Parameters()), CTX)
+    with pytest.raises(AssertionError, match="a non-zero coefficient of xij"):
+        check_directions(Undeclared(Plugin.Parameters()), CTX)
     with pytest.raises(AssertionError, match="at rest"):
         check_zero_at_rest(Stirring(Plugin.Parameters()), WEIGHTLESS)

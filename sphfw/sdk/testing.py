@@ -29,6 +29,7 @@ from scipy.spatial import cKDTree
 
 from ..particles import BOUNDARY, FLUID, State
 from ..plugin import (
+    DIRECTIONS,
     VECTOR_FIELDS,
     VECTOR_RATES,
     EOSPlugin,
@@ -455,3 +456,29 @@ def check_zero_at_rest(plugin: Plugin, ctx: SceneContext, trials: int = 5, seed:
             rate = _pair_rate(term, 0, 1, xij, vij, gradw, float(rng.uniform(0.1, 10.0)), arrays, params)
             assert np.all(np.asarray(rate) == 0.0), \
                 f"{type(plugin).__name__}.{term.python_function.__name__}: {rate} at rest"
+
+
+def check_directions(plugin: Plugin, ctx: SceneContext, trials: int = 50, seed: int = 0) -> None:
+    """Every ``dv`` or ``dx`` pair term of the plugin in the coefficients form returns exactly 0.0
+    for the vectors it leaves out of ``Term.directions`` (the generated loop multiplies only the
+    declared ones, so a coefficient left out would be dropped silently), and something non-zero
+    along each declared one, over random pair states."""
+    terms = [t for t in plugin.terms() if t.stage == "force" and t.target in VECTOR_RATES
+             and t.dv_form == "coefficients"]
+    assert terms, f"{type(plugin).__name__} has no pair term in the coefficients form"
+    rng = np.random.default_rng(seed)
+    params = term_parameters(plugin, ctx, dt=1.0e-4)
+    for term in terms:
+        name = f"{type(plugin).__name__}.{term.python_function.__name__}"
+        returned = np.zeros(len(DIRECTIONS))
+        for _ in range(trials):
+            xij, vij, gradw = _pair_vectors(rng, ctx.dimension, ctx.h, at_rest=False)
+            w = float(rng.uniform(0.1, 10.0))
+            coefficients = term.python_function(0, 1, float(np.linalg.norm(xij)), w, tuple(xij), tuple(vij),
+                                                tuple(gradw), *pair_fields(plugin, term, rng, ctx.dimension), params)
+            for k, direction in enumerate(DIRECTIONS):
+                assert direction in term.directions or coefficients[k] == 0.0, \
+                    f"{name}: a non-zero coefficient of {direction}, which its directions leave out"
+            returned += np.abs(np.asarray(coefficients, dtype=float))
+        silent = [d for d in term.directions if returned[DIRECTIONS.index(d)] == 0.0]
+        assert not silent, f"{name}: always 0 along the declared {silent}"
