@@ -1,7 +1,11 @@
 """``sphfw new-plugin --family kernel NAME`` writes a package that installs, passes its own tests and
-runs from YAML; bad names and existing folders exit 2; plugins/sphfw_example_kernel is its output."""
+runs from YAML; every other family's package passes its own tests too and imports nothing of
+sphfw but ``sphfw.sdk``; bad names and existing folders exit 2; plugins/sphfw_example_kernel is
+its output."""
 from __future__ import annotations
 
+import os
+import re
 import subprocess
 import sys
 import tomllib
@@ -10,14 +14,16 @@ from pathlib import Path
 import pytest
 import yaml
 from click.testing import CliRunner
+from test_registry import imported_modules
 from test_third_party import PACKAGE, install, sphfw, with_site
 
 from sphfw.cli import main
-from sphfw.scaffold import SCAFFOLD_FAMILIES, render
+from sphfw.registry import get_registry
+from sphfw.scaffold import SCAFFOLD_FAMILIES, new_plugin, render
 
 NAME = "my_kernel"
-IGNORED = {"__pycache__", ".pytest_cache"}
-"""Folders a test run or an import may leave in a package; not the scaffold's output."""
+IGNORED = {"__pycache__", ".pytest_cache", ".ruff_cache"}
+"""Folders a test run, an import or a lint run may leave in a package; not the scaffold's output."""
 
 
 def files_in(folder: Path) -> dict[str, str]:
@@ -51,7 +57,7 @@ def test_writes_the_package_with_its_entry_point(generated: tuple[Path, Path, su
     written = files_in(package)
     assert written == render("kernel", NAME)
     assert sorted(written) == sorted(["pyproject.toml", "README.md", f"src/{NAME}/__init__.py", f"src/{NAME}/kernel.py",
-                                      f"tests/test_{NAME}.py", f"{NAME}.yaml"])
+                                      f"tests/test_{NAME}.py", "tests/test_entry_point.py", f"{NAME}.yaml"])
     assert proc.stdout.split() == [str(Path(NAME) / path) for path in render("kernel", NAME)]
     project = tomllib.loads(written["pyproject.toml"])
     assert project["project"]["entry-points"]["sphfw.kernel"] == {NAME: f"{NAME}.kernel:MyKernel"}
@@ -62,7 +68,7 @@ def test_package_passes_its_own_tests(generated: tuple[Path, Path, subprocess.Co
     package, site, _ = generated
     proc = package_tests(package, site)
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert "2 passed" in proc.stdout, proc.stdout
+    assert "3 passed" in proc.stdout, proc.stdout  # the kernel checks, the entry point, and sphfw finding it
 
 
 def test_example_config_runs_with_the_new_kernel(generated: tuple[Path, Path, subprocess.CompletedProcess[str]],
@@ -100,9 +106,55 @@ def test_a_bad_name_is_refused(name: str, message: str, tmp_path: Path) -> None:
 
 
 def test_a_family_without_a_template_is_a_usage_error(tmp_path: Path) -> None:
-    assert "eos" not in SCAFFOLD_FAMILIES  # the day it has one, pick another family here
-    result = CliRunner().invoke(main, ["new-plugin", "--family", "eos", NAME, "-o", str(tmp_path)])
-    assert result.exit_code == 2 and "'eos' is not" in result.stderr
+    result = CliRunner().invoke(main, ["new-plugin", "--family", "drift_forces", NAME, "-o", str(tmp_path)])
+    assert result.exit_code == 2 and "'drift_forces' is not" in result.stderr
+
+
+def test_every_standard_family_has_a_scaffold() -> None:
+    standard = [key for key, family in get_registry().families.items() if family.base.__module__ == "sphfw.plugin"]
+    assert list(SCAFFOLD_FAMILIES) == standard  # in rank order, as the example configs list physics
+
+
+@pytest.fixture(scope="module")
+def every_family(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
+    """The package of plugin ``my_<family>`` for every family, written by ``new_plugin`` into one
+    folder ``packages``: family -> package folder. The folder above it is the tests' rootdir:
+    pytest's importlib mode names a test module by its path below the rootdir, and a name starting
+    with a package's (``my_kernel.tests...``) would shadow that package."""
+    parent = tmp_path_factory.mktemp("scaffolds") / "packages"
+    return {family: new_plugin(family, f"my_{family}", parent)[0] for family in SCAFFOLD_FAMILIES}
+
+
+def test_every_familys_package_passes_its_own_tests(every_family: dict[str, Path]) -> None:
+    """All packages' tests in one process, uninstalled: each package's src/ on PYTHONPATH, the
+    first package's pytest configuration (-c), not the repository's (which adds -n auto)."""
+    packages = list(every_family.values())
+    env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1",
+               PYTHONPATH=os.pathsep.join([*(str(p / "src") for p in packages), os.environ.get("PYTHONPATH", "")]))
+    proc = subprocess.run(
+        [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-p", "no:xdist", "--import-mode=importlib",
+         "-c", str(packages[0] / "pyproject.toml"), "--rootdir", str(packages[0].parents[1]),
+         *(str(p / "tests") for p in packages)],
+        cwd=packages[0].parents[1], capture_output=True, text=True, env=env, check=False,
+    )
+    assert proc.returncode == 0, proc.stdout[-20000:] + proc.stderr
+    passed = re.search(r"(\d+) passed", proc.stdout)
+    assert passed and int(passed.group(1)) >= 2 * len(packages), proc.stdout  # the entry point and the plugin's own
+    # the one test each package skips uninstalled: sphfw finding the plugin through its entry point
+    assert f"{len(packages)} skipped" in proc.stdout, proc.stdout
+
+
+def test_every_familys_plugin_imports_nothing_of_sphfw_but_its_sdk(every_family: dict[str, Path]) -> None:
+    """The generated modules and tests use sphfw's plugin API only (``sphfw.sdk``, ``sphfw.sdk.testing``,
+    ``sphfw.sdk.neighbours``), never a core module or the standard plugins (``sphfw_std``)."""
+    offenders = [f"{path.relative_to(package.parent)}: {name}" for package in every_family.values()
+                 for path in sorted(package.rglob("*.py")) for name in imported_modules(path)
+                 if name.split(".")[0] in ("sphfw_std", "plugins")
+                 or (name.split(".")[0] == "sphfw" and name != "sphfw.sdk" and not name.startswith("sphfw.sdk."))]
+    assert not offenders
+    for family, package in every_family.items():
+        module = package / "src" / package.name / f"{family}.py"
+        assert any(name.startswith("sphfw.sdk") for name in imported_modules(module)), module
 
 
 def test_the_example_package_is_the_scaffold_output_for_its_name() -> None:

@@ -21,22 +21,22 @@ PLUGINS = Path(__file__).resolve().parents[1] / "plugins"
 
 @pytest.mark.parametrize("physics, expected", [
     ({"density": "summation", "density_diffusion": "molteni_colagrossi"},
-     r"physics\.density_diffusion: molteni_colagrossi adds to the density rate, and needs rho evolved .*"
-     r"physics\.density: summation does not give it \(set physics\.density: continuity\)"),
+     (r"physics\.density_diffusion: molteni_colagrossi adds to the density rate, and needs rho evolved .*"
+      r"physics\.density: summation does not give it \(set physics\.density: continuity\)")),
     ({"density": "summation", "density_reinitialisation": "shepard"},
-     r"physics\.density_reinitialisation: shepard .* physics\.density: summation does not give it"),
+     (r"physics\.density_reinitialisation: shepard .* physics\.density: summation does not give it")),
     ({"eos": "ideal_gas", "energy": "none"},
-     r"physics\.eos: ideal_gas is an equation of state p\(rho, e\), and needs e evolved .* "
-     r"physics\.energy: none does not give it \(set physics\.energy: thermal\)"),
+     (r"physics\.eos: ideal_gas is an equation of state p\(rho, e\), and needs e evolved .* "
+      r"physics\.energy: none does not give it \(set physics\.energy: thermal\)")),
     ({"boundary": "monaghan_kajtar", "kernel_correction": "kernel_gradient_correction"},
-     r"physics\.kernel_correction: kernel_gradient_correction .* needs 'walls_in_sums'; "
-     r"physics\.boundary: monaghan_kajtar does not give it"),
+     (r"physics\.kernel_correction: kernel_gradient_correction .* needs 'walls_in_sums'; "
+      r"physics\.boundary: monaghan_kajtar does not give it")),
     ({"energy": {"name": "thermal", "form": "symmetric"}, "pressure_gradient": "pressure_sum"},
-     r"physics\.energy: thermal takes the pressure work of form symmetric.*physics\.pressure_gradient: "
-     r"pressure_sum does not give it \(set physics\.pressure_gradient: symmetric\)"),
+     (r"physics\.energy: thermal takes the pressure work of form symmetric.*physics\.pressure_gradient: "
+      r"pressure_sum does not give it \(set physics\.pressure_gradient: symmetric\)")),
     ({"eos": "ideal_gas", "energy": "thermal", "boundary": "adami_generalised_wall"},
-     r"physics\.boundary: adami_generalised_wall .* needs the walls' state from their p .* "
-     r"physics\.eos: ideal_gas does not give it"),
+     (r"physics\.boundary: adami_generalised_wall .* needs the walls' state from their p .* "
+      r"physics\.eos: ideal_gas does not give it")),
 ], ids=["density-rate", "reinitialisation", "energy-eos", "walls-in-sums", "conjugate-work", "eos-inverse"])
 def test_an_unmet_requirement_names_both_plugins(physics: dict[str, Any], expected: str) -> None:
     data = small_tank(dx=0.1, **physics)

@@ -1,7 +1,8 @@
-# Water at rest in a small 2D tank, run with the kernel sphfw_example_kernel:
+# An example config for the kernel plugin sphfw_example_kernel:
+# water 0.4 m deep in a small 2D tank (dx = 0.025 m).
 #   sphfw run sphfw_example_kernel.yaml -o runs/sphfw_example_kernel
-# 320 fluid particles 0.4 m deep; the pressure stays close to rho g (H - y), the particles at rest
-# (as the hydrostatic-tank validation of sphfw checks for its built-in kernels).
+# At rest: the pressure stays close to rho g (H - y), the particles at rest (as the hydrostatic-tank
+# validation of sphfw checks for its built-in kernels).
 scene:
   dimension: 2
   dx: 0.025
@@ -17,8 +18,8 @@ physics:
   kernel: {name: sphfw_example_kernel, h_factor: 1.15}
   density: continuity
   eos: {name: tait, gamma: 7.0}
-  viscosity: {name: monaghan_artificial, alpha: 0.1}
   boundary: dynamic_particles
+  viscosity: {name: monaghan_artificial, alpha: 0.1}
   integrator: symplectic
 run:
   t_end: 1.0

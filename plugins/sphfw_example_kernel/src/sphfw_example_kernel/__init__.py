@@ -1,4 +1,4 @@
-"""sphfw-example-kernel: the sphfw kernel plugin ``sphfw_example_kernel`` (registered in pyproject.toml)."""
+"""The sphfw kernel plugin ``sphfw_example_kernel`` (its entry point is in pyproject.toml)."""
 from __future__ import annotations
 
 from .kernel import SphfwExampleKernel

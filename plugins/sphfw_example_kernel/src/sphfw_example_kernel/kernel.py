@@ -29,7 +29,6 @@ import math
 
 from numba import njit
 from pydantic import Field
-
 from sphfw.sdk import KernelPlugin, Parameters
 
 SUPPORT = 2.5
