@@ -39,7 +39,7 @@ from ._energy_eos import EnergyEOS
 @njit(inline="always")
 def cold_pressure(rho, params):  # type: ignore[no-untyped-def]
     """The two exponential terms of p and their slope (dp/drho at fixed e, without omega e) at the
-    density rho; params has (at least) the fields of ``JWLRuntime``."""
+    density rho (from the constants of ``JWLRuntime``)."""
     a, b, r1, r2, omega, rho_ref = params.a, params.b, params.r1, params.r2, params.omega, params.rho_ref
     eta = rho / rho_ref
     exp1 = math.exp(-r1 / eta)
@@ -52,7 +52,7 @@ def cold_pressure(rho, params):  # type: ignore[no-untyped-def]
 
 @njit(inline="always")
 def jwl_state(i, rho, e, params):  # type: ignore[no-untyped-def]
-    """(p, c); params has (at least) the fields of ``JWLRuntime``."""
+    """(p, c) from the JWL constants of ``JWLRuntime``."""
     omega = params.omega
     cold, cold_slope = cold_pressure(rho[i], params)
     p = cold + omega * rho[i] * e[i]
@@ -72,16 +72,7 @@ def jwl_detonation_state(i, rho, e, x, params):  # type: ignore[no-untyped-def]
 
 
 class JWLRuntime(NamedTuple):
-    a: float
-    b: float
-    r1: float
-    r2: float
-    omega: float
-    rho_ref: float
-
-
-class JWLDetonationRuntime(NamedTuple):
-    """``JWLRuntime``'s constants, then the programmed detonation's."""
+    """The JWL constants, then the programmed detonation's (unused without one)."""
 
     a: float
     b: float
@@ -89,10 +80,10 @@ class JWLDetonationRuntime(NamedTuple):
     r2: float
     omega: float
     rho_ref: float
-    origin_x: float
-    origin_y: float
-    origin_z: float
-    detonation_speed: float
+    origin_x: float = 0.0
+    origin_y: float = 0.0
+    origin_z: float = 0.0
+    detonation_speed: float = 0.0
     time: float = 0.0
     """The simulated time (the evaluator fills it in)"""
 
@@ -141,7 +132,7 @@ class JWL(EnergyEOS):
         p = self.params
         return JWLRuntime(p.a, p.b, p.r1, p.r2, p.omega, p.reference_density)  # type: ignore[attr-defined]
 
-    def runtime_parameters(self, ctx: SceneContext) -> JWLRuntime | JWLDetonationRuntime:
+    def runtime_parameters(self, ctx: SceneContext) -> JWLRuntime:
         p = self.params
         if p.detonation_origin is None:  # type: ignore[attr-defined]
             return self.constants()
@@ -149,7 +140,8 @@ class JWL(EnergyEOS):
             raise ConfigError(f"physics.eos.detonation_origin: needs {ctx.dimension} coordinates "
                               f"(got {p.detonation_origin})")  # type: ignore[attr-defined]
         origin = [*p.detonation_origin, 0.0, 0.0][:3]  # type: ignore[attr-defined]
-        return JWLDetonationRuntime(*self.constants(), *origin, p.detonation_speed)  # type: ignore[attr-defined]
+        return self.constants()._replace(origin_x=origin[0], origin_y=origin[1], origin_z=origin[2],
+                                         detonation_speed=p.detonation_speed)  # type: ignore[attr-defined]
 
     def start(self, fields: dict[str, np.ndarray], ctx: SceneContext) -> None:
         """With a programmed detonation, every fluid particle is unreacted explosive holding E0."""
