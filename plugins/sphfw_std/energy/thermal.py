@@ -58,6 +58,8 @@ class Thermal(EnergyPlugin):
 
     def requirements(self) -> list[Requirement]:
         form = self.params.form  # type: ignore[attr-defined]
+        other = "pressure_sum" if form == "symmetric" else "symmetric"
         return [Requirement("capability", conjugate_work(form), family="pressure_gradient", suggestion=form,
                             why=f"takes the pressure work of form {form}, which conserves energy with the pressure "
-                                "gradient of that form only")]
+                                f"gradient of that form only (with pressure_gradient: {other}, set physics.energy: "
+                                f"{{name: thermal, form: {other}}})")]
