@@ -16,7 +16,7 @@ def test_repulsive_force_pushes_fluid_away_from_the_wall(r_over_r0: float) -> No
     r0 = 0.01
     r = r_over_r0 * r0
     xij = (0.0, r)  # fluid particle i above wall particle j
-    a, b, c = monaghan_repulsive.acceleration.py_func(0, 1, r, 0.0, xij, (0.0, 0.0), (0.0, 0.0), (5.0, r0, 12.0, 4.0))
+    a, b, c = monaghan_repulsive.acceleration.py_func(0, 1, r, 0.0, xij, (0.0, 0.0), (0.0, 0.0), monaghan_repulsive.RepulsiveRuntime(5.0, r0, 12.0, 4.0))
     assert a == 0.0 and c == 0.0
     assert b * xij[1] > 0.0  # along x_i - x_j: away from the wall
 
@@ -24,7 +24,7 @@ def test_repulsive_force_pushes_fluid_away_from_the_wall(r_over_r0: float) -> No
 @pytest.mark.parametrize("r_over_r0", [1.0, 1.5, 3.0])
 def test_repulsive_force_vanishes_beyond_r0(r_over_r0: float) -> None:
     r0 = 0.01
-    out = monaghan_repulsive.acceleration.py_func(0, 1, r_over_r0 * r0, 0.0, (r_over_r0 * r0, 0.0), (0.0, 0.0), (0.0, 0.0), (5.0, r0, 12.0, 4.0))
+    out = monaghan_repulsive.acceleration.py_func(0, 1, r_over_r0 * r0, 0.0, (r_over_r0 * r0, 0.0), (0.0, 0.0), (0.0, 0.0), monaghan_repulsive.RepulsiveRuntime(5.0, r0, 12.0, 4.0))
     assert out == (0.0, 0.0, 0.0)
 
 
